@@ -30,6 +30,8 @@ def tricky_patient() -> Patient:
         healthy=Visit(flexion=170, retroflexion=60, abduction=170, adduction=10,
                       external_rotation=90, internal_rotation=60, notes="zdrava roka ščž"),
         reference="normal",
+        model="shoulder-complex",
+        view_choice={"rows": ["V1", "V3", "Vn"], "compare": ["V3", "Vn"]},
         notes="Opombe: ČŠŽ čšž ĆĐ ćđ\n\"quoted\" and 'single'\r\nCRLF line",
         uuid="1b4e28ba-2fa1-41d2-883f-0016d3cca427",
     )

@@ -123,7 +123,7 @@ def test_opens_on_the_demo_patient_with_its_results(qtbot):
         assert w.table.healthy.result.text() == vh.sheet_text("Vh")
         v3 = compute(patient.visit_inputs(patient.visits[2])).volume_dm3
         assert w.comparison.keys() == ("V3", "Vh")  # the latest visit against the healthy arm
-        assert w.comparison.difference.text() == f"Vh − V3 = {vh.volume_dm3 - v3:.2f} dm³"
+        assert w.comparison.difference.text() == f"Vh − V3 = {vh.volume_dm3 - v3:.1f} dm³"
         assert w.comparison.ratio.text() == f"V3 / Vh = {100 * v3 / vh.volume_dm3:.0f} %"
         assert w.current_patient().visits == patient.visits
     finally:

@@ -41,7 +41,7 @@ def test_percent_of_healthy_and_comparison(qtbot, window):
     assert visit.percent.text() == f"{100 * v1 / vh:.0f} %"
     assert visit.percent.state == ResultLabel.CURRENT
     window.comparison.pick("V1", "Vh")
-    assert window.comparison.difference.text() == f"Vh − V1 = {vh - v1:.2f} dm³"
+    assert window.comparison.difference.text() == f"Vh − V1 = {vh - v1:.1f} dm³"
     assert window.comparison.ratio.text() == f"V1 / Vh = {100 * v1 / vh:.0f} %"
     assert f"{100 - 100 * v1 / vh:.0f} %" in window.comparison.deficit.text()
 

@@ -25,14 +25,16 @@ def painted_share(plotter) -> float:
     return float((image.min(axis=2) < 235).mean())
 
 
-def test_the_view_shows_the_latest_visit_and_the_mirrored_healthy_arm(qtbot, demo_window):
+def test_the_view_shows_first_and_latest_visit_and_the_mirrored_healthy_arm(qtbot,
+                                                                              demo_window):
     w = demo_window
-    qtbot.waitUntil(lambda: w.view.drawn_labels == ["V3  5.8.2002", "Vh  healthy, mirrored"],
+    qtbot.waitUntil(lambda: w.view.drawn_labels == ["V1  4.7.2002", "V3  5.8.2002",
+                                                    "Vh  healthy, mirrored"],
                     timeout=WAIT_MS)
     assert painted_share(w.view.plotter) > 0.05
     with qtbot.waitSignal(w.view.drawn, timeout=WAIT_MS):
-        w.controls.row_boxes["V1"].setChecked(True)
-    assert w.view.drawn_labels[0] == "V1  4.7.2002"
+        w.controls.row_boxes["V2"].setChecked(True)
+    assert w.view.drawn_labels[1] == "V2  19.7.2002"
     names = set(w.view.plotter.actors)
     assert {"layer-0", "layer-1", "layer-2", "body-trunk", "body-head"} <= names
     with qtbot.waitSignal(w.view.drawn, timeout=WAIT_MS):
@@ -75,7 +77,7 @@ def test_raw_cubes_and_points_are_drawn_on_request(qtbot, demo_window):
     qtbot.waitUntil(lambda: bool(w.view.drawn_labels), timeout=WAIT_MS)
     with qtbot.waitSignal(w.view.drawn, timeout=WAIT_MS):
         w.controls.raw.setChecked(True)
-    cubes = w.results.outcome("V3").cubes
+    cubes = w.results.outcome("V1").cubes
     assert w.view.plotter.actors["layer-0"].mapper.dataset.n_cells == cubes.n_cells
     with qtbot.waitSignal(w.view.drawn, timeout=WAIT_MS):
         w.controls.points.setChecked(True)

@@ -39,7 +39,7 @@ def test_demo_round_trip_and_readable_json(tmp_path):
     save_patient(demo_patient(), tmp_path / "demo.aws")
     text = (tmp_path / "demo.aws").read_text(encoding="utf-8")
     doc = json.loads(text)
-    assert doc["format"] == "aws-patient" and doc["version"] == 2
+    assert doc["format"] == "aws-patient" and doc["version"] == 3
     assert doc["patient"]["visits"][0]["flexion"] == 65  # written as typed, not 65.0
     assert "Lenarčič" in text  # UTF-8, not \u escapes
     assert load_patient(tmp_path / "demo.aws") == demo_patient()
@@ -62,7 +62,7 @@ def test_file_is_private_and_write_is_atomic(tmp_path, monkeypatch):
 
 
 def test_schema_matches_the_loader():
-    schema = json.loads(resource("schema", "aws-patient-2.schema.json").read_text())
+    schema = json.loads(resource("schema", "aws-patient-3.schema.json").read_text())
     defs = schema["$defs"]
     assert set(schema["properties"]) == aws_file._TOP_KEYS
     assert set(defs["patient"]["properties"]) == aws_file._PATIENT_KEYS
@@ -91,7 +91,7 @@ def _set(doc, dotted, value):
 
 
 BAD_VALUES = [
-    ("version", 3, "newer AWS (file version 3)"),
+    ("version", 4, "newer AWS (file version 4)"),
     ("patient.reference", "both", "patient.reference: must be 'healthy' or 'normal'"),
     ("version", "1", "version must be a whole number"),
     ("format", "aws-report", "not an AWS patient file (format is 'aws-report'"),
@@ -110,6 +110,12 @@ BAD_VALUES = [
     ("patient.visits.1", [1, 2], "patient.visits[1]: must be an object, not a list"),
     ("patient.visits", {"0": {}}, "patient.visits: must be a list, not an object"),
     ("patient.uuid", "not-a-uuid", "patient.uuid: must be a UUID"),
+    ("patient.model", "savic", "patient.model: must be one of simplified, shoulder-complex"),
+    ("patient.view_choice", {"rows": ["V1; DROP"], "compare": ["V1", "Vh"]},
+     "patient.view_choice: 'rows' must be a list of row keys"),
+    ("patient.view_choice", {"rows": [], "compare": ["V1"]},
+     "patient.view_choice: 'compare' must be two row keys"),
+    ("patient.view_choice", "V1", "patient.view_choice: must be null or an object"),
     ("patient.segments_cm.upper_arm_cm", 500, "segments_cm.upper_arm_cm: 500 is outside"),
     ("patient.notes", "x" * 100_001, "patient.notes: 100001 characters, more than 100000"),
     ("patient.healthy", "healthy", "patient.healthy: must be an object, not text"),
@@ -219,3 +225,16 @@ def test_version_1_files_load_with_the_healthy_reference(tmp_path):
     loaded = load_patient(path)
     assert loaded.reference == "healthy"
     assert loaded.visits == tricky_patient().visits
+
+
+def test_version_2_files_load_as_the_simplified_model_with_the_sheet_leading(tmp_path):
+    """Files written before `model` existed were computed with the simplified model (the
+    only one the window had), and their view followed the sheet."""
+    doc = aws_file.to_document(tricky_patient())
+    doc["version"] = 2
+    del doc["patient"]["model"], doc["patient"]["view_choice"]
+    path = tmp_path / "v2.aws"
+    path.write_text(json.dumps(doc), encoding="utf-8")
+    loaded = load_patient(path)
+    assert loaded.model == "simplified" and loaded.view_choice is None
+    assert loaded.reference == "normal" and loaded.visits == tricky_patient().visits

@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from awsapp.cli import main
+from awsapp.records import aws_file
 from awsapp.records.aws_file import load_patient
 from awsapp.records.database import Database
 from awsapp.records.demo import demo_patient
@@ -77,7 +78,7 @@ def test_bad_import_leaves_the_database_unchanged(tmp_path, capsys):
     with Database(db_file) as db:
         before = db.load_patient(1)
     doc = json.loads((tmp_path / "demo.aws").read_text())
-    doc["version"] = 3
+    doc["version"] = aws_file.VERSION + 1
     (tmp_path / "newer.aws").write_text(json.dumps(doc))
     assert main(["import", str(tmp_path / "newer.aws")]) == 2
     assert "newer AWS" in capsys.readouterr().err

@@ -140,7 +140,7 @@ def test_import_twice_and_changed_copy(db, tmp_path):
 BAD_FILES = {
     "truncated": lambda text: text[: len(text) // 2],
     "not JSON": lambda text: "<html>patient</html>",
-    "newer version": lambda text: text.replace('"version": 2', '"version": 7'),
+    "newer version": lambda text: text.replace('"version": 3', '"version": 7'),
     "wrong format": lambda text: text.replace('"aws-patient"', '"aws-other"'),
     "wrong type": lambda text: text.replace('"flexion": 65', '"flexion": "65"'),
     "out of range": lambda text: text.replace('"height_cm": 180', '"height_cm": -180'),
@@ -246,6 +246,9 @@ def test_migration_from_schema_1(tmp_path):
                                   notes="line\nnext")]
         assert p.healthy.flexion == 170.0
         assert p.reference == "healthy"  # the column of version 3 takes its default
+        # version 4: rows stored before were computed with the simplified model, and the
+        # sheet leads the view
+        assert p.model == "simplified" and p.view_choice is None
         p.reference = "normal"
         database.save_patient(p)
         assert database.load_patient(1).reference == "normal"

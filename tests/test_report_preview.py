@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import pytest
 from pypdf import PdfReader
+from PySide6.QtGui import QDesktopServices
 from PySide6.QtPrintSupport import QPrintDialog, QPrinter
-from PySide6.QtWidgets import QDialog, QFileDialog
+from PySide6.QtWidgets import QDialog, QFileDialog, QPushButton
 
 from awsapp.gui.report_preview import ReportPreview
 
@@ -54,5 +55,14 @@ def test_save_as_pdf_copies_the_report(preview, demo_report, tmp_path, monkeypat
     saved = preview.save_as()
     assert saved == tmp_path / "copy.pdf"
     assert saved.read_bytes() == demo_report["path"].read_bytes()
+    # the copy is confirmed with its path and a way to its folder
+    box = preview.saved_box
+    assert box.isVisible() and str(saved) in box.text()
+    assert box.findChild(QPushButton, "open_folder").text() == "Open folder"
+    opened = []
+    monkeypatch.setattr(QDesktopServices, "openUrl", lambda url: opened.append(url.toLocalFile()))
+    box.findChild(QPushButton, "open_folder").click()
+    assert opened == [str(tmp_path)]
+    box.close()
     monkeypatch.setattr(QFileDialog, "getSaveFileName", lambda *a, **k: ("", ""))
     assert preview.save_as() is None

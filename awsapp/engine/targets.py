@@ -56,9 +56,10 @@ TARGETS = {
         "radius 0.065 H); the palm's centre there puts the wrist half a hand length towards the "
         "arm's side, just outside the head (own estimate of the hand's placement)."),
     "opposite_shoulder": QT_TRANSLATE_NOOP(
-        "Targets", "Hand on the other shoulder (washing the armpit, dressing). Fingertips at the "
-        "opposite glenohumeral point (0.129 H across, 0.818 H, Winter), the wrist one hand length "
-        "away in front of the chest, just outside the trunk (own estimate of the hand's path)."),
+        "Targets", "Hand on the opposite shoulder (washing the armpit, dressing). Fingertips at "
+        "the opposite glenohumeral point (0.129 H across, 0.818 H, Winter), the wrist one hand "
+        "length away in front of the chest, just outside the trunk (own estimate of the hand's "
+        "path)."),
     "small_of_back": QT_TRANSLATE_NOOP(
         "Targets", "Hand on the small of the back, where a back pocket or a shirt is tucked in. "
         "Lumbar level 0.600 H (own estimate, between the elbow 0.630 H and the hip joint 0.530 H, "

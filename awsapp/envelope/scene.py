@@ -144,7 +144,6 @@ def populate(plotter, scene: Scene, built: Built | None = None) -> None:
     if built.shoulder is not None:
         plotter.add_mesh(built.shoulder, color=SHOULDER_COLOUR, smooth_shading=True,
                          specular=0.3, name="shoulder-complex")
-    legend = []
     for i, (lay, colour, mesh, pts) in enumerate(built.layers):
         if mesh.n_points:
             plotter.add_mesh(mesh, color=colour, opacity=lay.opacity,
@@ -153,27 +152,43 @@ def populate(plotter, scene: Scene, built: Built | None = None) -> None:
         if pts is not None and len(pts):
             plotter.add_points(np.asarray(pts, dtype=np.float32), color=colour, point_size=2,
                                name=f"points-{i}")
-        legend.append([lay.label, colour, "rectangle"])
-    legend += _add_markers(plotter, built.markers, scene.targets)
+    _add_markers(plotter, built.markers)
+    legend = legend_entries(scene, built)
     if scene.legend and legend:
+        faces = {"layer": "rectangle", "reached": legend_face(True),
+                 "missed": legend_face(False)}
+        entries = [[label, colour, faces[kind]] for label, colour, kind in legend]
         width = min(0.4, 0.05 + 0.012 * max(len(entry[0]) for entry in legend))
-        plotter.add_legend(legend, bcolor="white", background_opacity=0.7, border=False,
+        plotter.add_legend(entries, bcolor="white", background_opacity=0.7, border=False,
                            size=(width, min(0.4, 0.045 * len(legend))), loc="upper left")
+
+
+def legend_entries(scene: Scene, built: Built) -> list[tuple[str, str, str]]:
+    """(label, colour, kind) of what the scene shows: each layer ("layer"), and the target
+    markers reached ("reached") and not reached ("missed"). An embedding window can show
+    them beside the view (Scene.legend False), where they never cover an envelope."""
+    entries = [(lay.label, colour, "layer") for lay, colour, _mesh, _pts in built.layers]
+    kinds = {m.reached for m in built.markers}
+    if scene.targets is not None:
+        reached, missed = scene.targets.legend
+        entries += [(reached, REACHED_COLOUR, "reached")] if True in kinds else []
+        entries += [(missed, MISSED_COLOUR, "missed")] if False in kinds else []
+    return entries
 
 
 LABEL_FONT = "DejaVuSans.ttf"  # has ✓ ✗ and the Slovenian letters VTK's own fonts lack
 
 
-def _add_markers(plotter, markers: list[Marker], targets: Targets | None) -> list:
+def _add_markers(plotter, markers: list[Marker]) -> None:
     """Opaque markers (seen through the translucent envelopes thanks to depth peeling), each
-    with its label; returns the legend entries they need."""
+    with its label."""
     renderer = plotter.renderer
     old = getattr(renderer, "_aws_label_layout", None)
     if old is not None:  # clear() keeps observers: the last scene's layout must go
         renderer.RemoveObserver(old)
         renderer._aws_label_layout = None
     if not markers:
-        return []
+        return
     labels = []
     for marker in markers:
         plotter.add_mesh(marker.mesh, color=marker.colour, smooth_shading=marker.reached,
@@ -185,10 +200,6 @@ def _add_markers(plotter, markers: list[Marker], targets: Targets | None) -> lis
         labels.append((marker, actor))
     renderer._aws_label_layout = renderer.AddObserver("StartEvent",
                                                       _LabelLayout(renderer, labels))
-    kinds = {m.reached for m in markers}
-    reached, missed = targets.legend
-    return ([[reached, REACHED_COLOUR, legend_face(True)]] if True in kinds else []) + \
-        ([[missed, MISSED_COLOUR, legend_face(False)]] if False in kinds else [])
 
 
 LABEL_GAP_PX = (11, 9)

@@ -28,7 +28,7 @@ MARKER_RADIUS_CM = 2.0
 """Large enough to see beside a 130 cm wide workspace, small against the head (12 cm)."""
 MARKS = {True: "✓", False: "✗"}
 SHORT_NAMES = {"mouth": "mouth", "top_of_head": "top of head", "back_of_head": "back of head",
-               "opposite_shoulder": "other shoulder", "small_of_back": "small of back",
+               "opposite_shoulder": "opposite shoulder", "small_of_back": "small of back",
                "shelf": "shelf", "table": "table"}
 """English labels short enough to sit beside a marker (engine ids: awsapp.engine.targets)."""
 

@@ -16,7 +16,8 @@ from .jobs import RowOutcome
 
 
 class ComparisonBox(QWidget):
-    picked = Signal()
+    picked = Signal()  # the pair changed (by the therapist or the window)
+    user_picked = Signal()  # the therapist chose a row or a reference
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -44,6 +45,8 @@ class ComparisonBox(QWidget):
         form.addRow(self.deficit)
         self.row_pick.currentIndexChanged.connect(lambda *_: self.picked.emit())
         self.ref_pick.currentIndexChanged.connect(lambda *_: self.picked.emit())
+        self.row_pick.activated.connect(lambda *_: self.user_picked.emit())
+        self.ref_pick.activated.connect(lambda *_: self.user_picked.emit())
 
     def set_keys(self, keys: list[str]) -> None:
         """Offer these rows (V1..Vn, Vh); keeps the current picks when they still exist."""
@@ -57,8 +60,15 @@ class ComparisonBox(QWidget):
             combo.blockSignals(False)
 
     def pick(self, row: str, ref: str) -> None:
-        self.row_pick.setCurrentIndex(self.row_pick.findData(row))
-        self.ref_pick.setCurrentIndex(self.ref_pick.findData(ref))
+        """Compare these two rows (one `picked` signal; unknown keys leave a pick as it is)."""
+        if self.keys() == (row, ref):
+            return
+        for combo, key in ((self.row_pick, row), (self.ref_pick, ref)):
+            combo.blockSignals(True)
+            combo.setCurrentIndex(max(combo.findData(key), 0) if combo.findData(key) >= 0
+                                  else combo.currentIndex())
+            combo.blockSignals(False)
+        self.picked.emit()
 
     def keys(self) -> tuple[str, str]:
         return self.row_pick.currentData(), self.ref_pick.currentData()
@@ -77,9 +87,9 @@ class ComparisonBox(QWidget):
             return
         va, vb = row.result.volume_dm3, ref.result.volume_dm3
         ea, eb = row.result.error_dm3, ref.result.error_dm3
-        self.difference.setText(f"{b} − {a} = {number(vb - va, '.2f')} dm³")
+        self.difference.setText(f"{b} − {a} = {number(vb - va, '.1f')} dm³")
         self.difference.setToolTip(self.tr("± {0} dm³ (sum of both errors)").format(
-            number(ea + eb, ".2f")))
+            number(ea + eb, ".1f")))
         ratio = 100 * va / vb if vb > 0 else 0.0
         self.ratio.setText(f"{a} / {b} = {number(ratio, '.0f')} %")
         text = self.tr("Deficit of {row}: {pct} % of {ref}").format(

@@ -8,11 +8,14 @@ from __future__ import annotations
 
 import datetime as dt
 
-from PySide6.QtCore import QDate
-from PySide6.QtGui import QFont
-from PySide6.QtWidgets import QDateEdit, QLabel, QLineEdit, QWidget
+from PySide6.QtCore import QDate, QEvent, QLocale, QObject, Qt, Signal
+from PySide6.QtGui import QFont, QIcon, QPainter
+from PySide6.QtWidgets import QCalendarWidget, QLabel, QLineEdit
 
-DATE_FORMAT = "d.M.yyyy"  # the sheet writes 4.7.02; four-digit years avoid ambiguity
+from awsapp.paths import resource
+from awsapp.records.dates import BIRTH, DateError, parse_date, show
+
+from .i18n import translate_message
 
 INVALID_STYLE = "QLineEdit { background: #fde4e4; border: 1px solid #c62828; }"
 
@@ -52,41 +55,122 @@ class FieldEdit(QLineEdit):
             self.setText(f"{value:g}")
 
 
-class OptionalDateEdit(QDateEdit):
-    """A date editor that can also hold 'no date' (shown blank), for the birth date."""
+class DateEdit(FieldEdit):
+    """A date typed as text, read by `awsapp.records.dates` when the field is left, with a
+    calendar button inside the field.
 
-    _NONE = QDate(1900, 1, 1)
+    Qt's section-based QDateEdit moved the focus on '.', so a date typed as written
+    (12.3.1968) spilled into the next field; here every key stays in the field. A date
+    that cannot be taken keeps its text, red, with the reason; an understood one is shown
+    as 12.3.1968 with the full date in the tooltip, so 3/12 read as 3 December is visible.
+    """
 
-    def __init__(self, parent=None, optional: bool = False):
-        super().__init__(parent)
-        self.setCalendarPopup(True)
-        self.setDisplayFormat(DATE_FORMAT)
-        self.setMaximumDate(QDate(2100, 12, 31))
-        self._optional = optional
-        if optional:
-            self.setMinimumDate(self._NONE)
-            self.setSpecialValueText(" ")
-        self.set_value(None if optional else dt.date.today())
+    picked = Signal()  # a day was chosen in the calendar (the field is then done)
 
-    def focusNextPrevChild(self, forward: bool) -> bool:  # noqa: N802 (Qt's name)
-        """Tab leaves the date for the next cell of the row, as on the sheet; within the
-        date, typing '.' already moves from day to month to year."""
-        return QWidget.focusNextPrevChild(self, forward)
+    def __init__(self, name: str, width: int, kind: str, parent=None):
+        super().__init__(name, width, "", parent)
+        self.kind = kind
+        self.birth: dt.date | None = None  # a visit's lower bound: the patient's birth date
+        self.setPlaceholderText(self.tr("d.m.yyyy"))
+        icon = QIcon(str(resource("icons", "calendar.svg")))
+        self.calendar_action = self.addAction(icon, QLineEdit.ActionPosition.TrailingPosition)
+        self.calendar_action.setToolTip(self.tr("Pick the date in a calendar"))
+        self.calendar_action.triggered.connect(self.open_calendar)
+        self.editingFinished.connect(self.check)
+
+    def parsed(self) -> dt.date | None:
+        """The date the text names (None when blank); raises DateError when it cannot."""
+        return parse_date(self.text(), self.kind, birth=self.birth)
 
     def value(self) -> dt.date | None:
-        if self._optional and self.date() == self._NONE:
+        """The date if the text is a valid one, else None (the text stays as typed)."""
+        try:
+            return self.parsed()
+        except DateError:
             return None
-        d = self.date()
-        return dt.date(d.year(), d.month(), d.day())
 
     def set_value(self, value: dt.date | None) -> None:
-        if value is None:
-            self.setDate(self._NONE if self._optional else QDate.currentDate())
-        else:
-            self.setDate(QDate(value.year, value.month, value.day))
+        self.setText("" if value is None else show(value))
+        self.check()
+
+    def check(self) -> bool:
+        """Read the text: show the date as the form writes it, or the reason in red."""
+        try:
+            day = self.parsed()
+        except DateError as exc:
+            self.set_error(translate_message(exc.template, exc.params, "DateError"))
+            return False
+        self.set_error(None)
+        if day is not None and self.text() != show(day):
+            self.setText(show(day))
+        self.set_hint(QLocale().toString(QDate(day.year, day.month, day.day),
+                                         QLocale.FormatType.LongFormat) if day else "")
+        return True
+
+    def open_calendar(self) -> None:
+        """A month calendar below the field, at the field's date or a sensible month."""
+        popup = QCalendarWidget(self, windowFlags=Qt.WindowType.Popup)
+        popup.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+        popup.setObjectName(f"{self.objectName()}_calendar")
+        popup.setGridVisible(True)
+        today = dt.date.today()
+        popup.setMaximumDate(QDate(today.year, today.month, today.day))
+        start = self.value() or (today.replace(year=today.year - BIRTH_CALENDAR_YEARS,
+                                               day=min(today.day, 28))
+                                 if self.kind == BIRTH else today)
+        popup.setSelectedDate(QDate(start.year, start.month, start.day))
+        popup.clicked.connect(lambda day: self._take(popup, day))
+        popup.activated.connect(lambda day: self._take(popup, day))
+        popup.move(self.mapToGlobal(self.rect().bottomLeft()))
+        popup.show()
+        popup.setFocus()
+
+    def _take(self, popup: QCalendarWidget, day: QDate) -> None:
+        popup.close()
+        self.setText(show(dt.date(day.year(), day.month(), day.day())))
+        self.textEdited.emit(self.text())
+        self.check()
+        self.setFocus()
+        self.picked.emit()
 
 
-class ResultLabel(QLabel):
+BIRTH_CALENDAR_YEARS = 40
+"""An empty birth date's calendar opens this many years back: most patients are adults."""
+
+
+class EnterMovesOn(QObject):
+    """Enter in a cell moves to the next one, like Tab, as on a paper sheet's next box."""
+
+    def eventFilter(self, watched, event) -> bool:  # noqa: N802 (Qt's name)
+        if event.type() == QEvent.Type.KeyPress and \
+                event.key() in (Qt.Key.Key_Return, Qt.Key.Key_Enter) and \
+                isinstance(watched, QLineEdit):
+            watched.focusNextChild()
+            return True
+        return False
+
+
+class ElidedLabel(QLabel):
+    """A one-line label that ends in '…' where its text is wider than the label, instead of
+    being cut by the next column; the whole text stays its text() (and the callers put it
+    in the tooltip and the status bar)."""
+
+    def paintEvent(self, event) -> None:  # noqa: N802 (Qt's name)
+        rect = self.contentsRect()
+        metrics = self.fontMetrics()
+        if metrics.horizontalAdvance(self.text()) <= rect.width():
+            super().paintEvent(event)
+            return
+        painter = QPainter(self)
+        elided = metrics.elidedText(self.text(), Qt.TextElideMode.ElideRight, rect.width())
+        self.style().drawItemText(painter, rect, int(self.alignment()), self.palette(),
+                                  self.isEnabled(), elided, self.foregroundRole())
+
+    def is_elided(self) -> bool:
+        return self.fontMetrics().horizontalAdvance(self.text()) > self.contentsRect().width()
+
+
+class ResultLabel(ElidedLabel):
     """A result cell: current, out of date (grey, struck through), an error, or empty.
 
     A number is shown as current only while it belongs to exactly what the row holds; any

@@ -10,7 +10,9 @@ older one, so a burst of changes gives one drawing.
 
 from __future__ import annotations
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Signal
+import html
+
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
     QButtonGroup,
     QCheckBox,
@@ -18,6 +20,7 @@ from PySide6.QtWidgets import (
     QFormLayout,
     QGridLayout,
     QHBoxLayout,
+    QLabel,
     QPushButton,
     QRadioButton,
     QVBoxLayout,
@@ -54,6 +57,8 @@ class GraphicsControls(QWidget):
 
     changed = Signal()
     view_requested = Signal(str)
+    rows_picked = Signal()  # the therapist ticked or unticked a row
+    follow_toggled = Signal(bool)  # the therapist ticked or unticked "Follow the sheet"
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -65,6 +70,14 @@ class GraphicsControls(QWidget):
         self._rows_grid.setVerticalSpacing(2)
         form.addRow(self.tr("Rows:"), self._rows_grid)
         self.row_boxes: dict[str, QCheckBox] = {}
+        self.follow = QCheckBox(self.tr("Follow the sheet"), objectName="follow_sheet")
+        self.follow.setChecked(True)
+        self.follow.setToolTip(self.tr(
+            "Draw the first and the newest complete visit with the reference, and compare "
+            "the newest with the reference, as visits are typed. Ticking a row or picking a "
+            "comparison yourself turns this off; your choice is kept with the patient."))
+        self.follow.clicked.connect(self.follow_toggled)
+        form.addRow("", self.follow)
 
         self.smoothed = QRadioButton(self.tr("Smoothed"), objectName="smoothed")
         self.smoothed.setToolTip(self.tr("The interpolated (smoothed) envelope"))
@@ -125,6 +138,7 @@ class GraphicsControls(QWidget):
                 box = QCheckBox(key, objectName=f"figure_{key}")
                 box.setChecked(key in checked)
                 box.toggled.connect(lambda *_: self.changed.emit())
+                box.clicked.connect(lambda *_: self.rows_picked.emit())
                 self.row_boxes[key] = box
             self._rows_grid.addWidget(box, i // 4, i % 4)
 
@@ -135,6 +149,12 @@ class GraphicsControls(QWidget):
             box.setChecked(key in keys)
             box.blockSignals(False)
         self.changed.emit()
+
+    def set_following(self, following: bool) -> None:
+        """Show whether the sheet leads the figure (no signal: the window set it)."""
+        self.follow.blockSignals(True)
+        self.follow.setChecked(following)
+        self.follow.blockSignals(False)
 
     def selected(self) -> list[str]:
         return [k for k, box in self.row_boxes.items() if box.isChecked()]
@@ -158,6 +178,18 @@ def _build_scene(state, scene):
     from awsapp.envelope.scene import build
 
     return scene, build(scene)
+
+
+LEGEND_SYMBOLS = {"layer": "■", "reached": "●", "missed": "◆"}
+"""The legend's symbol of each entry kind (awsapp.envelope.scene.legend_entries): a
+swatch of the envelope's colour, the target markers' sphere and diamond."""
+
+
+def legend_html(entries: list[tuple[str, str, str]]) -> str:
+    """One line (wrapping when long) of coloured symbols and labels."""
+    return "&nbsp;&nbsp; ".join(
+        f'<span style="color:{colour}; font-size:large">{LEGEND_SYMBOLS[kind]}</span>&nbsp;'
+        f"{html.escape(label)}" for label, colour, kind in entries)
 
 
 class ViewPanel(QWidget):
@@ -187,7 +219,13 @@ class ViewPanel(QWidget):
         # thread for tens of ms each time; this view renders when its scene changes.
         self.plotter = QtInteractor(self, auto_update=False)
         self.plotter.set_background("white")
-        lay.addWidget(self.plotter.interactor)
+        # the legend is a line of the window above the view, never a box over the envelopes
+        self.legend = QLabel(objectName="view_legend")
+        self.legend.setWordWrap(True)
+        self.legend.setTextFormat(Qt.TextFormat.RichText)
+        self.legend.setStyleSheet("QLabel { background: white; padding: 2px 6px; }")
+        lay.addWidget(self.legend)
+        lay.addWidget(self.plotter.interactor, 1)
 
     def show_layers(self, layers: list[dict], options: dict, height_cm: float | None,
                     side: str, targets_key: str | None = None) -> None:
@@ -211,7 +249,8 @@ class ViewPanel(QWidget):
                 opacity=HEALTHY_OPACITY if layer["key"] in REFERENCE_KEYS.values() else 0.4))
         self._side = side
         self._wanted = Scene(
-            layers=scene_layers, show_body=options["body"], show_points=options["points"],
+            layers=scene_layers, legend=False, show_body=options["body"],
+            show_points=options["points"],
             show_cubes=raw, show_shoulder_complex=options["shoulder_complex"],
             pose=options.get("pose"), height_cm=height_cm,
             targets=self._targets(layers, height_cm, side, targets_key)
@@ -235,7 +274,7 @@ class ViewPanel(QWidget):
         """Short labels beside the markers (engine ids of awsapp.engine.targets)."""
         return {"mouth": self.tr("mouth"), "top_of_head": self.tr("top of head"),
                 "back_of_head": self.tr("back of head"),
-                "opposite_shoulder": self.tr("other shoulder"),
+                "opposite_shoulder": self.tr("opposite shoulder"),
                 "small_of_back": self.tr("small of back"), "shelf": self.tr("shelf"),
                 "table": self.tr("table")}
 
@@ -255,6 +294,7 @@ class ViewPanel(QWidget):
         envelope_scene.set_view(self.plotter, self._view, self._side, zoom=VIEW_ZOOM)
         self.plotter.render()
         self.drawn_labels = [lay.label for lay in scene.layers]
+        self.legend.setText(legend_html(envelope_scene.legend_entries(scene, built)))
         self._wanted = None
         self.drawn.emit()
 

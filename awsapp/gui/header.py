@@ -15,9 +15,10 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from awsapp.records.dates import BIRTH
 from awsapp.records.patient import Patient
 
-from .fields import FieldEdit, OptionalDateEdit
+from .fields import DateEdit, ElidedLabel, FieldEdit
 
 SIDE_TEXT = {"left": QT_TRANSLATE_NOOP("ArmLine", "Left shoulder"),
              "right": QT_TRANSLATE_NOOP("ArmLine", "Right shoulder")}
@@ -41,9 +42,8 @@ class HeaderForm(QWidget):
         grid.setHorizontalSpacing(8)
         grid.setVerticalSpacing(4)
         self.name = QLineEdit(objectName="name", placeholderText=self.tr("Name and surname"))
-        self.birth_date = OptionalDateEdit(self, optional=True)
-        self.birth_date.setObjectName("birth_date")
-        self.birth_date.setFixedWidth(110)
+        self.birth_date = DateEdit("birth_date", 110, BIRTH, self)
+        self.birth_date.set_hint(self.tr("Birth date, e.g. 12.3.1968"))
         self.register_number = QLineEdit(objectName="register_number")
         self.register_number.setFixedWidth(160)
         self.diagnosis = QLineEdit(objectName="diagnosis", placeholderText=self.tr("Diagnosis"))
@@ -56,11 +56,14 @@ class HeaderForm(QWidget):
         grid.addWidget(QLabel(self.tr("Diagnosis:")), 1, 0)
         grid.addWidget(self.diagnosis, 1, 1, 1, 5)
         grid.setColumnStretch(1, 1)
-        for edit in (self.name, self.register_number, self.diagnosis):
+        for edit in (self.name, self.birth_date, self.register_number, self.diagnosis):
             edit.textEdited.connect(lambda *_: self.edited.emit())
             edit.editingFinished.connect(self.field_done)
-        self.birth_date.dateChanged.connect(lambda *_: self.edited.emit())
-        self.birth_date.editingFinished.connect(self.field_done)
+        self.birth_date.picked.connect(self.field_done)
+
+    def focus_chain(self) -> list[QWidget]:
+        """The header's fields in the sheet's reading order, for the tab order."""
+        return [self.name, self.birth_date, self.register_number, self.diagnosis]
 
     def load(self, patient: Patient) -> None:
         self.blockSignals(True)
@@ -98,7 +101,8 @@ class ArmLine(QWidget):
         self.height = FieldEdit("height_cm", 60, "cm")
         self.height.set_hint(self.tr("Body height H in cm (segment lengths follow from it, "
                                      "Winter)"))
-        self.height_error = QLabel(objectName="height_error")
+        self.height_error = ElidedLabel(objectName="height_error")
+        self.height_error.setMinimumWidth(80)
         self.height_error.setStyleSheet("QLabel { color: #c62828; }")
         self.reference = QComboBox(objectName="reference")
         self.reference.addItem(self.tr("healthy arm (Vh)"), "healthy")
@@ -136,6 +140,10 @@ class ArmLine(QWidget):
             lambda *_: self.reference_changed.emit(self.reference_value()))
         self.reference.activated.connect(lambda *_: self.field_done.emit())
 
+    def focus_chain(self) -> list[QWidget]:
+        """side and H (the sheet's line), then what % is of and the precise option."""
+        return [self.side, self.height, self.reference, self.precise]
+
     def side_value(self) -> str:
         return self.side.currentData()
 
@@ -153,6 +161,7 @@ class ArmLine(QWidget):
         message = errors.get("height_cm")
         self.height.set_error(message)
         self.height_error.setText(message or "")
+        self.height_error.setToolTip(message or "")
 
     def load(self, patient: Patient) -> None:
         self.blockSignals(True)

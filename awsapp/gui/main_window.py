@@ -14,6 +14,7 @@ again, so messages come in the new language too (see `set_language`).
 
 from __future__ import annotations
 
+import datetime as dt
 import json
 import sys
 import tempfile
@@ -25,7 +26,6 @@ from PySide6.QtWidgets import (
     QAbstractButton,
     QApplication,
     QComboBox,
-    QDateEdit,
     QFileDialog,
     QFrame,
     QGroupBox,
@@ -47,11 +47,12 @@ from awsapp.engine.settings import PRECISE_SETTINGS, Settings
 from awsapp.records import aws_file
 from awsapp.records.aws_file import PatientDataError
 from awsapp.records.database import Database, DatabaseError
-from awsapp.records.demo import demo_patient
+from awsapp.records.demo import DEMO_UUID, demo_patient
 from awsapp.records.patient import Patient
 
 from . import i18n
 from .comparison import ComparisonBox
+from .fields import EnterMovesOn
 from .graphics import GraphicsControls, ViewPanel
 from .header import ArmLine, HeaderForm, side_text
 from .help import HelpDialog
@@ -86,6 +87,7 @@ class MainWindow(QMainWindow):
         self.patient = Patient()
         self.db = db
         self._dirty = False  # the form holds edits not yet in the database
+        self._demo_hint_dismissed = False
         self._build()
         self.load_patient(patient or Patient())
 
@@ -104,6 +106,33 @@ class MainWindow(QMainWindow):
         self._build_status()
         self._connect()
         self._refresh_row_keys()
+        self._chain_tabs()
+        self._enter_moves_on = EnterMovesOn(self)
+        for edit in self.centralWidget().findChildren(QLineEdit):
+            edit.installEventFilter(self._enter_moves_on)
+
+    def _chain_tabs(self) -> None:
+        """Tab walks the sheet as it is read: the header, side and H, every row's cells,
+        then the rest of the sheet's line; Enter in a cell does the same (EnterMovesOn)."""
+        line = self.arm.focus_chain()
+        chain = self.header.focus_chain() + line[:2] + self.table.focus_chain() + line[2:] \
+            + [self.add_row_button]
+        for a, b in zip(chain, chain[1:], strict=False):
+            QWidget.setTabOrder(a, b)
+        if hasattr(self, "_enter_moves_on"):  # a row added later
+            for edit in self.table.findChildren(QLineEdit):
+                edit.installEventFilter(self._enter_moves_on)
+
+    def _birth_date_done(self) -> None:
+        """No visit may be before the birth date: each visit date is checked against it."""
+        self.header.birth_date.check()
+        self.table.set_birth(self.header.birth_date.value())
+
+    def _show_title(self) -> None:
+        """The window is named after the patient, as the name is typed."""
+        name = self.header.name.text().strip()
+        self.setWindowTitle(self.tr("{name} — {title}").format(
+            name=name or self.tr("New patient"), title=self._app_title()))
 
     def _app_title(self) -> str:
         return self.tr("AWS — arm-reachable workspace")
@@ -168,11 +197,34 @@ class MainWindow(QMainWindow):
         central = QWidget()
         lay = QVBoxLayout(central)
         lay.setContentsMargins(6, 6, 6, 6)
+        lay.addWidget(self._build_demo_hint())
         lay.addWidget(header_box)
         lay.addWidget(rom_box)
         lay.addLayout(lower, 1)
         self.setCentralWidget(central)  # a rebuild's new form replaces (and deletes) the old
         self.setWindowTitle(self._app_title())
+
+    def _build_demo_hint(self) -> QFrame:
+        """A line over the sheet while the demo patient is shown, until it is closed."""
+        self.demo_hint = QFrame(objectName="demo_hint")
+        self.demo_hint.setStyleSheet("#demo_hint { background: #fff4ce; border: 1px solid "
+                                     "#e0c060; border-radius: 3px; }")
+        row = QHBoxLayout(self.demo_hint)
+        row.setContentsMargins(8, 2, 2, 2)
+        row.addWidget(QLabel(self.tr("This is the demo patient of the 2004 paper. File ▸ New "
+                                     "starts a real one.")), 1)
+        close = QPushButton("×", objectName="demo_hint_close")
+        close.setFlat(True)
+        close.setFixedWidth(24)
+        close.setToolTip(self.tr("Hide this line"))
+        close.clicked.connect(self._dismiss_demo_hint)
+        row.addWidget(close)
+        self.demo_hint.setVisible(False)
+        return self.demo_hint
+
+    def _dismiss_demo_hint(self) -> None:
+        self._demo_hint_dismissed = True
+        self.demo_hint.setVisible(False)
 
     def _build_actions(self) -> None:
         icon = self.style().standardIcon
@@ -291,6 +343,10 @@ class MainWindow(QMainWindow):
         self.controls.changed.connect(self._redraw)
         self.controls.view_requested.connect(self.view.set_view)
         self.comparison.picked.connect(self._update_comparison)
+        self.comparison.user_picked.connect(self._user_picked)
+        self.controls.rows_picked.connect(self._user_picked)
+        self.controls.follow_toggled.connect(self._follow_toggled)
+        self.table.row_edited.connect(self._follow_sheet)
         self.compare_runner.finished.connect(self._on_shape_deficit)
         self.comparison.picked.connect(self._update_training)
         self.comparison.picked.connect(self._redraw)  # the target markers follow its row
@@ -299,6 +355,10 @@ class MainWindow(QMainWindow):
         self.train_runner.failed.connect(lambda _key, message: self.training.show_failed(message))
         self.train_runner.progress.connect(lambda _key, f: self.training.show_progress(f))
         self.table.rows_changed.connect(self._refresh_row_keys)
+        self.table.focus_chain_changed.connect(self._chain_tabs)
+        self.header.birth_date.editingFinished.connect(self._birth_date_done)
+        self.header.birth_date.picked.connect(self._birth_date_done)
+        self.header.name.textEdited.connect(lambda *_: self._show_title())
         self.table.row_edited.connect(self._mark_dirty)
         self.header.edited.connect(self._mark_dirty)
         self.arm.changed.connect(self._mark_dirty)
@@ -313,8 +373,10 @@ class MainWindow(QMainWindow):
         self.surface_runner.cancel_all()
         self._surfaces.clear()
         self.patient = patient
+        self.demo_hint.setVisible(patient.uuid == DEMO_UUID and not self._demo_hint_dismissed)
         self.header.load(patient)
         self.arm.load(patient)
+        self.table.set_birth(patient.birth_date)
         self.arm.precise.blockSignals(True)
         self.arm.precise.setChecked(False)
         self.arm.precise.blockSignals(False)
@@ -326,13 +388,55 @@ class MainWindow(QMainWindow):
         self.results.reference = patient.reference
         self.table.set_reference(self.results.reference_key())
         self._refresh_row_keys()
-        ref = self.results.reference_key()
-        used = [row.key for row in self.table.visits if not row.is_blank()]
-        self.controls.check_only({*used[-1:], ref})  # today's row against the reference
-        if used:
-            self.comparison.pick(used[-1], ref)
+        self._show_view_choice()
         self._dirty = False
         self._start_rows()
+
+    # --- which rows are drawn and compared -------------------------------------------
+    def _show_view_choice(self) -> None:
+        """The patient's own pick of rows, or (none kept) the rows the sheet leads to."""
+        choice = self.patient.view_choice
+        self.controls.set_following(choice is None)
+        if choice is None:
+            self._follow_sheet()
+            return
+        self.controls.check_only(set(choice["rows"]))
+        self.comparison.pick(*choice["compare"])
+
+    def _follow_sheet(self, *_args) -> None:
+        """While the sheet leads: the newest complete visit is compared with the reference,
+        and the first visit, the newest and the reference are drawn (by date; rows without a
+        date in sheet order)."""
+        if self.patient.view_choice is not None:
+            return
+        ref = self.results.reference_key()
+        done = [(row.date.value() or dt.date.min, i, row.key)
+                for i, row in enumerate(self.table.visits) if row.is_complete()
+                and not any(edit.error for edit in row.edits.values())]
+        done.sort()
+        newest = done[-1][2] if done else "V1"
+        shown = {done[0][2], newest, ref} if done else {ref}
+        if set(self.controls.selected()) != shown:
+            self.controls.check_only(shown)
+        self.comparison.pick(newest, ref)
+
+    def _user_picked(self, *_args) -> None:
+        """The therapist chose rows or a comparison: that choice is kept with the patient,
+        and the sheet no longer leads until "Follow the sheet" is ticked again."""
+        self.patient.view_choice = {"rows": self.controls.selected(),
+                                    "compare": list(self.comparison.keys())}
+        self.controls.set_following(False)
+        self._dirty = True
+        self.autosave()
+
+    def _follow_toggled(self, following: bool) -> None:
+        if following:
+            self.patient.view_choice = None
+            self._follow_sheet()
+            self._dirty = True
+            self.autosave()
+        else:
+            self._user_picked()
 
     def _start_rows(self) -> None:
         """The sheet has been filled: validate and compute every row, show the results."""
@@ -341,8 +445,7 @@ class MainWindow(QMainWindow):
             self.results.row_edited(row)
             self.results.compute_now(row)
         self.results.refresh_normal()
-        self.setWindowTitle(self.tr("{name} — {title}").format(
-            name=self.patient.name or self.tr("New patient"), title=self._app_title()))
+        self._show_title()
         self._results_changed()
 
     def current_patient(self) -> Patient:
@@ -507,12 +610,17 @@ class MainWindow(QMainWindow):
         self.results.set_reference(reference)
         new = self.results.reference_key()
         self.table.set_reference(new)
+        if self.patient.view_choice is None:
+            self._follow_sheet()
+            return
         row, ref = self.comparison.keys()
         if ref == old:
             self.comparison.pick(row, new)
         shown = set(self.controls.selected())
         if old in shown:
             self.controls.check_only((shown - {old}) | {new})
+        self.patient.view_choice = {"rows": self.controls.selected(),
+                                    "compare": list(self.comparison.keys())}
 
     def _row_keys(self) -> list[str]:
         """Every row in sheet order, the normal arm last."""
@@ -657,6 +765,8 @@ class MainWindow(QMainWindow):
         self._teardown()
         i18n.install(lang)
         self._build()
+        self.demo_hint.setVisible(self.patient.uuid == DEMO_UUID and
+                                  not self._demo_hint_dismissed)
         self.table.set_row_count(rows)
         self._restore_form(state)
         self.results.reference = self.arm.reference_value()
@@ -682,9 +792,7 @@ class MainWindow(QMainWindow):
         """name -> (kind, value, enabled) of every input the form holds."""
         state = {}
         for name, w in self._form_widgets():
-            if isinstance(w, QDateEdit):
-                state[name] = ("date", w.date(), w.isEnabled())
-            elif isinstance(w, QLineEdit):
+            if isinstance(w, QLineEdit):
                 state[name] = ("text", w.text(), w.isEnabled())
             elif isinstance(w, (QComboBox, QTabWidget)):  # same items in every language
                 state[name] = ("index", w.currentIndex(), w.isEnabled())
@@ -695,7 +803,7 @@ class MainWindow(QMainWindow):
     def _restore_form(self, state: dict) -> None:
         """Give the rebuilt form the state of `_form_state`, without change signals (the
         rows are validated and computed afterwards, once)."""
-        setters = {"date": "setDate", "text": "setText", "index": "setCurrentIndex",
+        setters = {"text": "setText", "index": "setCurrentIndex",
                    "checked": "setChecked"}
         for name, w in self._form_widgets():
             if name not in state:
@@ -708,8 +816,7 @@ class MainWindow(QMainWindow):
             getattr(w, setters[kind])(value)
             w.blockSignals(False)
             w.setEnabled(enabled)
-        for row in self.table.visits:
-            row.shade_date()
+        self._birth_date_done()  # the dates' messages, in the new language
 
     def _teardown(self) -> None:
         """Stop the workers and drop the widgets and actions before a rebuild."""

@@ -10,8 +10,8 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
-from PySide6.QtCore import QRect, QSize, Qt
-from PySide6.QtGui import QPainter
+from PySide6.QtCore import QRect, QSize, Qt, QUrl
+from PySide6.QtGui import QDesktopServices, QPainter
 from PySide6.QtPdf import QPdfDocument
 from PySide6.QtPdfWidgets import QPdfView
 from PySide6.QtPrintSupport import QPrintDialog, QPrinter
@@ -111,4 +111,18 @@ class ReportPreview(QDialog):
                                 self.tr("The report could not be saved: {0}").format(
                                     exc.strerror or exc))
             return None
+        self.confirm_saved(target)
         return target
+
+    def confirm_saved(self, target: Path) -> None:
+        """Say where the report went, with a button that opens its folder."""
+        box = QMessageBox(QMessageBox.Icon.Information, self.tr("Save as PDF"),
+                          self.tr("The report was saved as\n{0}").format(target),
+                          QMessageBox.StandardButton.Ok, self)
+        box.setObjectName("saved_box")
+        folder = box.addButton(self.tr("Open folder"), QMessageBox.ButtonRole.ActionRole)
+        folder.setObjectName("open_folder")
+        folder.clicked.connect(lambda: QDesktopServices.openUrl(
+            QUrl.fromLocalFile(str(target.parent))))
+        self.saved_box = box
+        box.open()

@@ -8,6 +8,8 @@ which scroll after the sheet's six, line up with the header and the healthy row 
 
 from __future__ import annotations
 
+import datetime as dt
+
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
     QComboBox,
@@ -20,9 +22,10 @@ from PySide6.QtWidgets import (
 )
 
 from awsapp.engine.inputs import MODES
+from awsapp.records.dates import VISIT
 from awsapp.records.patient import ROM_FIELDS, Visit
 
-from .fields import FieldEdit, OptionalDateEdit, ResultLabel
+from .fields import DateEdit, FieldEdit, ResultLabel
 from .i18n import sheet_label
 
 SHEET_ROWS = 6
@@ -78,12 +81,12 @@ class RomRow(QWidget):
             spacer.setFixedWidth(DATE_W)
             lay.addWidget(spacer)
         else:
-            self.date = OptionalDateEdit(self)
-            self.date.setFixedWidth(DATE_W)
-            self.date.setObjectName(f"{key}_date")
-            self.date.setToolTip(self.tr("Date of the measurement"))
-            self.date.dateChanged.connect(lambda *_: self.edited.emit(self))
+            self.date = DateEdit(f"{key}_date", DATE_W, VISIT, self)
+            self.date.set_hint(self.tr("Date of the measurement (today when the row's first "
+                                       "value is typed)"))
+            self.date.textEdited.connect(lambda *_: self.edited.emit(self))
             self.date.editingFinished.connect(lambda: self.field_done.emit(self))
+            self.date.picked.connect(lambda: self.field_done.emit(self))
             lay.addWidget(self.date)
         self.edits: dict[str, FieldEdit] = {}
         for name in ROM_FIELDS:
@@ -91,7 +94,7 @@ class RomRow(QWidget):
             edit.setObjectName(f"{key}_{name}")
             edit.set_hint(hint(name))
             edit.setAlignment(Qt.AlignmentFlag.AlignRight)
-            edit.textEdited.connect(lambda *_: self.edited.emit(self))
+            edit.textEdited.connect(lambda *_: self._value_typed())
             edit.editingFinished.connect(lambda: self.field_done.emit(self))
             self.edits[name] = edit
             lay.addWidget(edit)
@@ -109,7 +112,6 @@ class RomRow(QWidget):
         self.result.setFixedWidth(RESULT_W)
         self.result.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         lay.addWidget(self.result)
-        self.edited.connect(lambda *_: self.shade_date())
         self.percent = ResultLabel(self)
         self.percent.setObjectName(f"{key}_percent")
         self.percent.setFixedWidth(PCT_W)
@@ -117,10 +119,11 @@ class RomRow(QWidget):
         lay.addWidget(self.percent)
         lay.addStretch(1)
 
-    def shade_date(self) -> None:
-        """A blank row's date is only a proposal (today): grey until the row is used."""
-        if self.date is not None:
-            self.date.setStyleSheet("QDateEdit { color: #9a9a9a; }" if self.is_blank() else "")
+    def _value_typed(self) -> None:
+        """A visit's date becomes today when its first value is typed (still editable)."""
+        if self.date is not None and not self.date.text().strip() and not self.is_blank():
+            self.date.set_value(dt.date.today())
+        self.edited.emit(self)
 
     # --- the row's content -------------------------------------------------------------
     def focus_chain(self) -> list[QWidget]:
@@ -160,7 +163,6 @@ class RomRow(QWidget):
                 self.date.set_value(visit.date if visit else None)
         finally:
             self.blockSignals(False)
-        self.shade_date()
 
     def to_visit(self, numbers: dict[str, float] | None) -> Visit | None:
         """The row as a Visit, with the numbers the engine accepted; None if blank.
@@ -194,6 +196,7 @@ class RomTable(QWidget):
     row_edited = Signal(object)
     row_done = Signal(object)
     rows_changed = Signal()
+    focus_chain_changed = Signal()  # a row was added: the window chains the tab order again
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -235,6 +238,7 @@ class RomTable(QWidget):
         outer.addWidget(self.healthy)
 
         self.visits: list[RomRow] = []
+        self.birth = None  # the patient's birth date: no visit may be before it
         for _ in range(SHEET_ROWS):
             self.add_row()
 
@@ -246,6 +250,7 @@ class RomTable(QWidget):
         """Append a visit row below the last one (the sheet's 7th, 8th, ... row)."""
         n = len(self.visits) + 1
         row = RomRow(f"V{n}", f"{n}.")
+        row.date.birth = self.birth
         self._wire(row)
         self._visit_layout.insertWidget(len(self.visits), row)
         self.visits.append(row)
@@ -271,9 +276,11 @@ class RomTable(QWidget):
         self.scroll.setFixedHeight(row_h * shown + 2)
 
     def _chain_tabs(self) -> None:
-        chain = [w for row in self.visits + [self.healthy] for w in row.focus_chain()]
-        for a, b in zip(chain, chain[1:], strict=False):
-            QWidget.setTabOrder(a, b)
+        self.focus_chain_changed.emit()
+
+    def focus_chain(self) -> list[QWidget]:
+        """Every cell in sheet order: row 1 date .. RoM, row 2 .., the healthy row."""
+        return [w for row in self.visits + [self.healthy] for w in row.focus_chain()]
 
     def rows(self) -> list[RomRow]:
         return self.visits + [self.healthy]
@@ -281,11 +288,13 @@ class RomTable(QWidget):
     def row(self, key: str) -> RomRow:
         return next(r for r in self.rows() if r.key == key)
 
-    def first_focus(self) -> QWidget:
-        return self.visits[0].focus_chain()[0]
-
-    def last_focus(self) -> QWidget:
-        return self.healthy.focus_chain()[-1]
+    def set_birth(self, birth) -> None:
+        """Check every visit date against the patient's birth date (None: unknown)."""
+        self.birth = birth
+        for row in self.visits:
+            row.date.birth = birth
+            if row.date.text().strip() or row.date.error:
+                row.date.check()
 
     def set_row_count(self, count: int) -> None:
         while len(self.visits) < max(count, SHEET_ROWS):

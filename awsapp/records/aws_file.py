@@ -5,7 +5,7 @@ its size is checked before it is read, it is parsed with the json module only (n
 no eval, nothing in it is executed), and every value is checked for type and range before a
 Patient is built. Writes are atomic (temporary file, fsync, os.replace), so a crash leaves the
 old or the new file, never half of one. Format: resources/schema/README.md and
-resources/schema/aws-patient-2.schema.json.
+resources/schema/aws-patient-3.schema.json.
 """
 
 from __future__ import annotations
@@ -20,11 +20,13 @@ import tempfile
 import uuid as _uuid
 from pathlib import Path
 
-from .patient import REFERENCES, ROM_FIELDS, Patient, Visit
+from .patient import REFERENCES, ROM_FIELDS, SHEET_MODELS, Patient, Visit, check_view_choice
 
 FORMAT = "aws-patient"
-VERSION = 2
-"""Version 2 added the patient's `reference`; version-1 files read with 'healthy'."""
+VERSION = 3
+"""Version 2 added the patient's `reference` (version-1 files read with 'healthy'); version
+3 its `model` (older files read as 'simplified', the only model the window had) and
+`view_choice` (older files: null, the sheet leads)."""
 MAX_FILE_BYTES = 5 * 1024 * 1024
 """Larger files are refused before reading: a real patient is a few kB."""
 MAX_VISITS = 1000
@@ -43,7 +45,8 @@ MODES = ("active", "passive")
 
 _DATE_RE = re.compile(r"\d{4}-\d{2}-\d{2}\Z")
 _PATIENT_KEYS = {"uuid", "name", "birth_date", "register_number", "diagnosis", "side",
-                 "height_cm", "segments_cm", "notes", "visits", "healthy", "reference"}
+                 "height_cm", "segments_cm", "notes", "visits", "healthy", "reference",
+                 "model", "view_choice"}
 _VISIT_KEYS = {"date", "mode", "notes", *ROM_FIELDS}
 _TOP_KEYS = {"format", "version", "saved_at", "generator", "patient"}
 
@@ -89,6 +92,8 @@ def patient_dict(patient: Patient) -> dict:
         "visits": [_visit_dict(v, f"visits[{i}]") for i, v in enumerate(patient.visits)],
         "healthy": None if patient.healthy is None else _visit_dict(patient.healthy, "healthy"),
         "reference": patient.reference,
+        "model": patient.model,
+        "view_choice": patient.view_choice,
     }
 
 
@@ -161,6 +166,14 @@ def _patient(data) -> Patient:
     if reference not in REFERENCES:
         raise PatientDataError(f"{where}.reference: must be 'healthy' or 'normal', not "
                                f"{_show(reference)}")
+    model = data.get("model", "simplified")
+    if model not in SHEET_MODELS:
+        raise PatientDataError(f"{where}.model: must be one of {', '.join(SHEET_MODELS)}, not "
+                               f"{_show(model)}")
+    try:
+        view_choice = check_view_choice(data.get("view_choice"))
+    except ValueError as exc:
+        raise PatientDataError(f"{where}.view_choice: {exc}") from None
     return Patient(
         name=_text(data, "name", f"{where}.name", MAX_TEXT),
         birth_date=_date(data.get("birth_date"), f"{where}.birth_date"),
@@ -172,6 +185,8 @@ def _patient(data) -> Patient:
         visits=[_visit(v, f"{where}.visits[{i}]") for i, v in enumerate(visits)],
         healthy=None if healthy is None else _visit(healthy, f"{where}.healthy"),
         reference=reference,
+        model=model,
+        view_choice=view_choice,
         notes=_text(data, "notes", f"{where}.notes", MAX_NOTES),
         uuid=_uuid_text(data["uuid"], f"{where}.uuid"),
     )

@@ -15,6 +15,7 @@ Why it is built this way:
 from __future__ import annotations
 
 import datetime as dt
+import json
 import os
 import sqlite3
 import threading
@@ -24,14 +25,14 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import aws_file, schema
-from .patient import ROM_FIELDS, Patient, Visit
+from .patient import ROM_FIELDS, Patient, Visit, check_view_choice
 
 DB_NAME = "aws.sqlite3"
 BUSY_TIMEOUT_MS = 10_000
 BACKUPS_KEPT = 14
 _PATIENT_COLUMNS = ("uuid", "name", "birth_date", "register_number", "diagnosis", "side",
                     "height_cm", "shoulder_girdle_cm", "upper_arm_cm", "forearm_cm", "notes",
-                    "reference")
+                    "reference", "model", "view_choice")
 _ROW_COLUMNS = ("date", "mode", *ROM_FIELDS, "notes")
 
 
@@ -210,8 +211,9 @@ class Database:
             segments_cm={k: v for k, v in segments.items() if v is not None},
             visits=[_visit(v) for v in visits],
             healthy=None if healthy is None else _visit(healthy),
-            reference=data["reference"], notes=data["notes"], uuid=data["uuid"],
-            id=patient_id)
+            reference=data["reference"], model=data["model"],
+            view_choice=_view_choice(data["view_choice"]), notes=data["notes"],
+            uuid=data["uuid"], id=patient_id)
 
     def list_patients(self, search: str = "") -> list[PatientSummary]:
         """Patients not in the trash whose name or register number contains `search`
@@ -384,7 +386,16 @@ def _patient_values(p: Patient) -> dict:
             "register_number": p.register_number, "diagnosis": p.diagnosis, "side": p.side,
             "height_cm": _float(p.height_cm), "shoulder_girdle_cm": seg.get("shoulder_girdle_cm"),
             "upper_arm_cm": seg.get("upper_arm_cm"), "forearm_cm": seg.get("forearm_cm"),
-            "notes": p.notes, "reference": p.reference}
+            "notes": p.notes, "reference": p.reference, "model": p.model,
+            "view_choice": None if p.view_choice is None else json.dumps(p.view_choice)}
+
+
+def _view_choice(text: str | None) -> dict | None:
+    """The stored view choice; a damaged one means 'the sheet leads', never a crash."""
+    try:
+        return check_view_choice(None if text is None else json.loads(text))
+    except ValueError:
+        return None
 
 
 def _row_values(v: Visit) -> tuple:

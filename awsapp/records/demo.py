@@ -18,6 +18,8 @@ TABLE_1 = (
     (dt.date(2002, 8, 5), 120, 80, 95, 10, 50, 45),
 )
 HEALTHY = (170, 60, 170, 10, 90, 60)
+DEMO_UUID = "00000000-0000-4000-8000-000000002004"
+"""The demo patient's fixed identity: the window tells it is the demo by it."""
 PUBLISHED_DM3 = {"W_L1": 190.4, "W_L2": 401.4, "W_L3": 364.3, "W_R0": 598.2}
 """Table 2 of the 2004 paper (ν <= 10 %, H = 180 cm)."""
 
@@ -39,5 +41,5 @@ def demo_patient() -> Patient:
         visits=[_visit(row[1:], row[0]) for row in TABLE_1],
         healthy=_visit(HEALTHY),
         notes="Demo patient from the 2004 paper; birth day and month are not published.",
-        uuid="00000000-0000-4000-8000-000000002004",
+        uuid=DEMO_UUID,
     )

@@ -9,6 +9,7 @@ missing elbow value means a healthy elbow (150° flexion, 0° extension).
 from __future__ import annotations
 
 import datetime as dt
+import re
 import uuid as _uuid
 from dataclasses import dataclass, field, fields
 
@@ -26,6 +27,33 @@ SHEET_LABELS = {"flexion": "Fl.", "retroflexion": "R.Fl.", "abduction": "Abd.",
 REFERENCES = ("healthy", "normal")
 """What % and deficit are relative to: the measured healthy arm, or a normal arm (AAOS
 ranges of motion at the patient's height and involved side, `awsapp.engine.normative`)."""
+
+
+SHEET_MODELS = ("simplified", "shoulder-complex")
+"""The two published systems a patient's sheet can be computed with (awsapp.engine.settings):
+the 2004 simplified model and the 2007 shoulder-complex model."""
+
+VIEW_KEY = re.compile(r"V([1-9][0-9]{0,3}|h|n)\Z")
+"""A row key as the figure and the comparison name rows: V1.., Vh (healthy), Vn (normal)."""
+
+
+def check_view_choice(value) -> dict | None:
+    """A view choice as stored (None: follow the sheet) or ValueError saying what is wrong.
+
+    {"rows": [keys drawn], "compare": [row, reference]}, keys as VIEW_KEY.
+    """
+    if value is None:
+        return None
+    if not isinstance(value, dict) or set(value) != {"rows", "compare"}:
+        raise ValueError("must be null or an object with 'rows' and 'compare'")
+    rows, compare = value["rows"], value["compare"]
+    if not isinstance(rows, list) or len(rows) > 1000 or \
+            not all(isinstance(k, str) and VIEW_KEY.match(k) for k in rows):
+        raise ValueError("'rows' must be a list of row keys such as 'V1' or 'Vh'")
+    if not isinstance(compare, list) or len(compare) != 2 or \
+            not all(isinstance(k, str) and VIEW_KEY.match(k) for k in compare):
+        raise ValueError("'compare' must be two row keys such as ['V2', 'Vh']")
+    return {"rows": list(dict.fromkeys(rows)), "compare": list(compare)}
 
 
 def other_side(side: str) -> str:
@@ -69,6 +97,10 @@ class Patient:
     visits: list[Visit] = field(default_factory=list)
     healthy: Visit | None = None
     reference: str = "healthy"  # one of REFERENCES
+    model: str = "simplified"  # one of SHEET_MODELS, for every row and the reference arms
+    # the rows drawn and compared, once the therapist picked them (check_view_choice);
+    # None: the sheet leads (the newest complete visit against the reference)
+    view_choice: dict | None = None
     notes: str = ""
     uuid: str = field(default_factory=lambda: str(_uuid.uuid4()))
     id: int | None = None  # database row id, None until stored

@@ -68,7 +68,16 @@ V3_STEP = [
     "CHECK (reference IN ('healthy', 'normal'))",
 ]
 
-MIGRATIONS: dict[int, list[str]] = {2: V2_STEP, 3: V3_STEP}
+V4_STEP = [
+    # the model every row is computed with (awsapp.records.patient.SHEET_MODELS); rows
+    # stored before were computed with the simplified model
+    "ALTER TABLE patients ADD COLUMN model TEXT NOT NULL DEFAULT 'simplified' "
+    "CHECK (model IN ('simplified', 'shoulder-complex'))",
+    # the rows drawn and compared as the therapist picked them (JSON), NULL: the sheet leads
+    "ALTER TABLE patients ADD COLUMN view_choice TEXT",
+]
+
+MIGRATIONS: dict[int, list[str]] = {2: V2_STEP, 3: V3_STEP, 4: V4_STEP}
 """Target version -> the statements that take version - 1 to it."""
 
 LATEST = max(MIGRATIONS)

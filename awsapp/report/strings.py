@@ -192,7 +192,7 @@ EN = {
         "mouth": "Hand to mouth (eating, drinking)",
         "top_of_head": "Hand on the top of the head (combing, a hat)",
         "back_of_head": "Hand behind the head (washing and combing the hair)",
-        "opposite_shoulder": "Hand on the other shoulder (washing the armpit, dressing)",
+        "opposite_shoulder": "Hand on the opposite shoulder (washing the armpit, dressing)",
         "small_of_back": "Hand on the small of the back, where a back pocket or a shirt is "
                          "tucked in",
         "shelf": "Object on a shelf at head height in front",

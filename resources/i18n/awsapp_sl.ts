@@ -1079,7 +1079,7 @@ Podrobnosti: {0}</translation>
         <translation>Roka za glavo (umivanje in česanje las). Zatilje v višini središča glave 0,935 H (teme 1,0 H, Winter, manj polmer glave iz člankov 0,065 H); ko je tam središče dlani, je zapestje pol dolžine šake proti strani roke, tik zunaj glave (lastna ocena položaja roke).</translation>
     </message>
     <message>
-        <source>Hand on the other shoulder (washing the armpit, dressing). Fingertips at the opposite glenohumeral point (0.129 H across, 0.818 H, Winter), the wrist one hand length away in front of the chest, just outside the trunk (own estimate of the hand&apos;s path).</source>
+        <source>Hand on the opposite shoulder (washing the armpit, dressing). Fingertips at the opposite glenohumeral point (0.129 H across, 0.818 H, Winter), the wrist one hand length away in front of the chest, just outside the trunk (own estimate of the hand&apos;s path).</source>
         <translation>Roka na nasprotni rami (umivanje pazduhe, oblačenje). Konice prstov v nasprotnem glenohumeralnem središču (0,129 H čez sredino, 0,818 H, Winter), zapestje eno dolžino šake stran pred prsnim košem, tik zunaj trupa (lastna ocena poti roke).</translation>
     </message>
     <message>
@@ -1173,8 +1173,8 @@ Podrobnosti: {0}</translation>
         <translation>zatilje</translation>
     </message>
     <message>
-        <source>other shoulder</source>
-        <translation>druga rama</translation>
+        <source>opposite shoulder</source>
+        <translation>nasprotna rama</translation>
     </message>
     <message>
         <source>small of back</source>
