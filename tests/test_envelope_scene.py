@@ -111,6 +111,22 @@ def test_populate_adds_actors_and_depth_peeling(scene):
         plotter.close()
 
 
+def test_populate_renders_nothing_the_caller_renders_once(scene):
+    """pyvista renders after every actor it adds; on the GUI thread that cost seconds per
+    scene on a loaded laptop, so populate suppresses it."""
+    plotter = pv.Plotter(off_screen=True, window_size=list(SIZE))
+    try:
+        plotter.show(auto_close=False)  # a window that has been shown renders on request
+        renders = []
+        plotter.ren_win.AddObserver("StartEvent", lambda *_: renders.append(1))
+        populate(plotter, scene)
+        assert renders == [] and not plotter.suppress_rendering
+        plotter.render()
+        assert renders == [1]
+    finally:
+        plotter.close()
+
+
 def test_meshes_build_in_a_worker_thread(scene):
     """Mesh building touches no render window, so the GUI can run it in its worker."""
     import threading

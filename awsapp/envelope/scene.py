@@ -128,8 +128,22 @@ def build(scene: Scene) -> Built:
 
 
 def populate(plotter, scene: Scene, built: Built | None = None) -> None:
-    """Clear the plotter and add the scene's actors (call in the thread owning the window)."""
+    """Clear the plotter and add the scene's actors (call in the thread owning the window).
+
+    Nothing is rendered here: pyvista renders after every actor it adds, which for a scene
+    with its target markers and labels meant some twenty renders with depth peeling, seconds
+    of the GUI thread on a loaded laptop. The caller renders once.
+    """
     built = built or build(scene)
+    suppressed = plotter.suppress_rendering
+    plotter.suppress_rendering = True
+    try:
+        _populate(plotter, scene, built)
+    finally:
+        plotter.suppress_rendering = suppressed
+
+
+def _populate(plotter, scene: Scene, built: Built) -> None:
     plotter.clear()  # also removes the lights
     plotter.enable_lightkit()
     plotter.set_background(scene.background)

@@ -36,6 +36,7 @@ from PySide6.QtWidgets import (
     QMenuBar,
     QMessageBox,
     QPushButton,
+    QSizePolicy,
     QStatusBar,
     QStyle,
     QTabWidget,
@@ -197,7 +198,6 @@ class MainWindow(QMainWindow):
         central = QWidget()
         lay = QVBoxLayout(central)
         lay.setContentsMargins(6, 6, 6, 6)
-        lay.addWidget(self._build_demo_hint())
         lay.addWidget(header_box)
         lay.addWidget(rom_box)
         lay.addLayout(lower, 1)
@@ -205,7 +205,8 @@ class MainWindow(QMainWindow):
         self.setWindowTitle(self._app_title())
 
     def _build_demo_hint(self) -> QFrame:
-        """A line over the sheet while the demo patient is shown, until it is closed."""
+        """A line beside the toolbar's buttons while the demo patient is shown, until it is
+        closed."""
         self.demo_hint = QFrame(objectName="demo_hint")
         self.demo_hint.setStyleSheet("#demo_hint { background: #fff4ce; border: 1px solid "
                                      "#e0c060; border-radius: 3px; }")
@@ -219,12 +220,15 @@ class MainWindow(QMainWindow):
         close.setToolTip(self.tr("Hide this line"))
         close.clicked.connect(self._dismiss_demo_hint)
         row.addWidget(close)
-        self.demo_hint.setVisible(False)
         return self.demo_hint
 
     def _dismiss_demo_hint(self) -> None:
         self._demo_hint_dismissed = True
-        self.demo_hint.setVisible(False)
+        self._show_demo_hint()
+
+    def _show_demo_hint(self) -> None:
+        self.demo_hint_action.setVisible(self.patient.uuid == DEMO_UUID and
+                                         not self._demo_hint_dismissed)
 
     def _build_actions(self) -> None:
         icon = self.style().standardIcon
@@ -305,6 +309,12 @@ class MainWindow(QMainWindow):
         for act in (self.act_new, self.act_open, self.act_save, self.act_print, self.act_help,
                     self.act_exit):
             bar.addAction(act)
+        spacer = QWidget()
+        spacer.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Preferred)
+        bar.addWidget(spacer)
+        # in the toolbar, it takes no room from the sheet; a toolbar shows or hides a widget
+        # through its action
+        self.demo_hint_action = bar.addWidget(self._build_demo_hint())
 
     def _build_status(self) -> None:
         status = QStatusBar(self)
@@ -373,7 +383,7 @@ class MainWindow(QMainWindow):
         self.surface_runner.cancel_all()
         self._surfaces.clear()
         self.patient = patient
-        self.demo_hint.setVisible(patient.uuid == DEMO_UUID and not self._demo_hint_dismissed)
+        self._show_demo_hint()
         self.header.load(patient)
         self.arm.load(patient)
         self.table.set_birth(patient.birth_date)
@@ -765,8 +775,7 @@ class MainWindow(QMainWindow):
         self._teardown()
         i18n.install(lang)
         self._build()
-        self.demo_hint.setVisible(self.patient.uuid == DEMO_UUID and
-                                  not self._demo_hint_dismissed)
+        self._show_demo_hint()
         self.table.set_row_count(rows)
         self._restore_form(state)
         self.results.reference = self.arm.reference_value()
