@@ -41,7 +41,7 @@ def test_lattice_is_uniform_on_the_frontal_hemisphere():
 
 def test_full_hemisphere_gives_one(monkeypatch):
     monkeypatch.setattr(rsa, "_reached", lambda inputs, settings, pts: np.ones(len(pts), bool))
-    r = relative_surface_area(parse_sheet(FULL))
+    r = relative_surface_area(parse_sheet(FULL), cache=None)
     assert r["total"] == pytest.approx(1.0, abs=1e-9)
     for q in QUADRANTS:
         assert r["quadrants"][q] == pytest.approx(0.25, abs=0.002)
@@ -53,7 +53,7 @@ def test_upper_half_only_gives_one_half(monkeypatch):
         return pts[:, 2] > 0
 
     monkeypatch.setattr(rsa, "_reached", above)
-    r = relative_surface_area(parse_sheet(FULL))
+    r = relative_surface_area(parse_sheet(FULL), cache=None)
     assert r["total"] == pytest.approx(0.5, abs=0.002)
     assert r["quadrants"]["Q4"] == r["quadrants"]["Q2"] == 0
     assert r["fill"]["Q3"] == r["fill"]["Q1"] == 1
@@ -146,7 +146,7 @@ def test_girdle_models_read_the_occupancy(monkeypatch):
 
     monkeypatch.setattr(workspace, "compute", lambda inputs, settings: Fake())
     monkeypatch.setattr(rsa.K, "reachable_points", refuse)
-    r = relative_surface_area(parse_sheet(FULL), Settings(model="shoulder-complex"))
+    r = relative_surface_area(parse_sheet(FULL), Settings(model="shoulder-complex"), cache=None)
     assert r["total"] == pytest.approx(1.0, abs=1e-9)
 
 
@@ -161,7 +161,23 @@ def test_quadrants_are_named_anatomically_on_both_sides(monkeypatch, side):
         return towards_midline & (pts[:, 2] > 0)
 
     monkeypatch.setattr(rsa, "_reached", upper_medial)
-    r = relative_surface_area(inputs)
+    r = relative_surface_area(inputs, cache=None)
     assert r["fill"]["Q1"] > 0.99
     assert r["fill"]["Q2"] == r["fill"]["Q3"] == r["fill"]["Q4"] == 0
     assert set(rsa.QUADRANT_NAMES) == set(QUADRANTS)
+
+
+def test_an_answer_is_kept_so_the_report_does_not_test_the_points_again(monkeypatch, tmp_path):
+    from awsapp.engine.cache import ResultCache
+
+    inputs = parse_sheet(FULL)
+    first = relative_surface_area(inputs, n_points=500, cache=ResultCache(tmp_path))
+
+    def refuse(*args):
+        raise AssertionError("the points were tested again")
+
+    monkeypatch.setattr(rsa, "_reached", refuse)
+    again = relative_surface_area(inputs, n_points=500, cache=ResultCache(tmp_path))  # disk
+    assert again == first
+    with pytest.raises(AssertionError, match="tested again"):  # other settings: computed
+        relative_surface_area(inputs, n_points=600, cache=ResultCache(tmp_path))

@@ -23,6 +23,8 @@ def add_parser(sub) -> None:
     p.add_argument("--clinic", metavar="NAME", help="clinic name printed in the header")
     p.add_argument("--settings", metavar="SETTINGS.json",
                    help="model settings as `compute --json` prints them under 'settings'")
+    p.add_argument("--progress", action="store_true",
+                   help="print 'progress FRACTION STAGE' lines while the report is made")
     p.set_defaults(run=run)
 
 
@@ -75,9 +77,13 @@ def run(args) -> int:
         raise UsageError(str(exc)) from None
     visits = parse_visits(args.visits, len(patient.visits))
     settings = load_settings(args.settings)
+    def progress(fraction: float, stage: str) -> None:
+        print(f"progress {fraction:.2f} {stage}", flush=True)
+
     try:
         path = build_report(patient, Path(args.out), visits=visits, settings=settings,
-                            lang=args.lang, page_size=args.page_size, clinic_name=args.clinic)
+                            lang=args.lang, page_size=args.page_size, clinic_name=args.clinic,
+                            progress=progress if args.progress else None)
     except OSError as exc:
         raise UsageError(f"cannot write {args.out}: {exc.strerror or exc}") from None
     print(path)

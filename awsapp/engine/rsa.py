@@ -49,6 +49,7 @@ import math
 import numpy as np
 
 from . import kernels as K
+from .cache import DEFAULT_CACHE, ResultCache, result_key
 from .inputs import ArmInputs
 from .settings import Settings
 from .volume import Occupancy, has_girdle, parameter_vector
@@ -101,17 +102,32 @@ def _reached(inputs: ArmInputs, settings: Settings, pts: np.ndarray) -> np.ndarr
 
 
 def relative_surface_area(inputs: ArmInputs, settings: Settings | None = None,
-                          n_points: int = 20000, radius_fraction: float = 0.95) -> dict:
+                          n_points: int = 20000, radius_fraction: float = 0.95,
+                          cache: ResultCache | None = DEFAULT_CACHE) -> dict:
     """Total and per-quadrant RSA of one arm (see the module docstring for the definition).
 
     Returns {"total", "quadrants" (share of the hemisphere, summing to total), "fill" (share
     of each quadrant's own area), "radius_cm", "radius_fraction", "n_points", "definition"}.
+    Kept in the result cache like a workspace, so the report process takes the window's
+    answers instead of testing the 20 000 points again.
     """
     if not 0.0 < radius_fraction < 1.0:
         raise ValueError("radius_fraction must lie strictly between 0 and 1")
     if n_points < 100:
         raise ValueError("n_points must be at least 100")
     settings = settings or Settings()
+    key = result_key(inputs.to_dict(), {**settings.to_dict(),
+                                        "rsa": [n_points, radius_fraction]})
+    entry = cache.get(key) if cache is not None else None
+    if entry is None:
+        entry = {"meta": _surface_area(inputs, settings, n_points, radius_fraction)}
+        if cache is not None:
+            cache.put(key, entry)
+    return dict(entry["meta"])
+
+
+def _surface_area(inputs: ArmInputs, settings: Settings, n_points: int,
+                  radius_fraction: float) -> dict:
     seg = inputs.segments
     radius = radius_fraction * seg.reach
     lateral = -1.0 if inputs.side == "left" else 1.0

@@ -63,6 +63,7 @@ class Scene:
     background: str = "white"
     legend: bool = True
     targets: Targets | None = None  # daily-living target markers for one row
+    peels: int = 10  # depth-peeling passes: nested translucent shells drawn in true order
 
     def first_result(self):
         return next((lay.result for lay in self.layers if lay.result is not None), None)
@@ -151,7 +152,7 @@ def _populate(plotter, scene: Scene, built: Built) -> None:
     # surface at all), nor with VTK's SSAA pass (translucent layers come out unsorted);
     # render_png smooths edges by rendering at twice the size and scaling down.
     plotter.ren_win.SetMultiSamples(0)
-    plotter.enable_depth_peeling(number_of_peels=10, occlusion_ratio=0.0)
+    plotter.enable_depth_peeling(number_of_peels=scene.peels, occlusion_ratio=0.0)
     for name, mesh in built.body.items():
         plotter.add_mesh(mesh, color=BODY_COLOUR, smooth_shading=True, split_sharp_edges=True,
                          specular=0.2, name=f"body-{name}")
@@ -329,11 +330,17 @@ def set_view(plotter, name: str, side: str = "left", zoom: float = 1.0) -> None:
 
 
 def render_png(scene: Scene, path, size: tuple[int, int] = (800, 600),
-               view: str = "anterior", built: Built | None = None) -> Path:
-    """Render the scene off screen on its solid background and write a PNG; returns the path."""
+               view: str = "anterior", built: Built | None = None,
+               supersample: int = 2) -> Path:
+    """Render the scene off screen on its solid background and write a PNG; returns the path.
+
+    supersample: render this many times larger and scale down, for smooth edges (the work
+    grows with its square; a caller that scales down itself may pass 1).
+    """
     path = Path(path)
     width, height = int(size[0]), int(size[1])
-    plotter = pv.Plotter(off_screen=True, window_size=[2 * width, 2 * height])
+    plotter = pv.Plotter(off_screen=True,
+                         window_size=[supersample * width, supersample * height])
     try:
         populate(plotter, scene, built)
         set_view(plotter, view, scene.side)

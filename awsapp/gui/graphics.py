@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import html
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QButtonGroup,
     QCheckBox,
@@ -192,6 +192,17 @@ def legend_html(entries: list[tuple[str, str, str]]) -> str:
         f"{html.escape(label)}" for label, colour, kind in entries)
 
 
+def _geometry(scene) -> tuple:
+    """What a scene draws in 3-D (its meshes, options and targets), without the labels."""
+    targets = scene.targets
+    return (tuple((id(lay.result), id(lay.mesh), lay.colour, lay.opacity)
+                  for lay in scene.layers),
+            scene.show_body, scene.show_points, scene.show_cubes, scene.show_shoulder_complex,
+            repr(scene.pose), scene.height_cm,
+            None if targets is None else (targets.height_cm, targets.side, targets.inputs,
+                                          targets.settings, tuple(targets.names.items())))
+
+
 class ViewPanel(QWidget):
     """The embedded 3-D view. Scenes are built in a worker, drawn on the GUI thread.
 
@@ -211,6 +222,10 @@ class ViewPanel(QWidget):
         self._view = "reset"
         self._side = "left"
         self._runner = TaskRunner(self, max_threads=1)
+        self._shown = None  # (scene, built) on the screen now
+        self._ready = None  # a built scene waiting for the keys to pause
+        self._quiet = QTimer(self, singleShot=True)
+        self._quiet.timeout.connect(self._draw_ready)
         self._runner.finished.connect(self._on_built)
         self._runner.failed.connect(self._on_failed)
         from pyvistaqt import QtInteractor
@@ -248,15 +263,26 @@ class ViewPanel(QWidget):
                 mesh=outcome.cubes if raw else outcome.mesh, colour=colour,
                 opacity=HEALTHY_OPACITY if layer["key"] in REFERENCE_KEYS.values() else 0.4))
         self._side = side
-        self._wanted = Scene(
+        wanted = Scene(
             layers=scene_layers, legend=False, show_body=options["body"],
             show_points=options["points"],
             show_cubes=raw, show_shoulder_complex=options["shoulder_complex"],
             pose=options.get("pose"), height_cm=height_cm,
             targets=self._targets(layers, height_cm, side, targets_key)
             if options.get("targets") else None)
+        if self._shown is not None and self._wanted is None and \
+                _geometry(wanted) == _geometry(self._shown[0]):
+            # only the labels changed (a row went out of date): the legend is a Qt label,
+            # so nothing is built or rendered
+            self._show_legend(wanted, self._shown[1])
+            return
+        self._wanted = wanted
         if not self._held:
             self._runner.start("scene", _build_scene, self._wanted)
+
+    def postpone(self, ms: int) -> None:
+        """Keep the GUI thread for the therapist: no drawing for the next `ms` (typing)."""
+        self._quiet.start(ms)
 
     def _targets(self, layers: list[dict], height_cm, side: str, key: str | None):
         from awsapp.envelope.targets import Targets
@@ -288,15 +314,29 @@ class ViewPanel(QWidget):
         scene, built = payload
         if self.plotter is None or scene is not self._wanted:
             return
+        if self._quiet.isActive():  # the therapist is typing: draw when the keys pause
+            self._ready = payload
+            return
         from awsapp.envelope import scene as envelope_scene
 
         envelope_scene.populate(self.plotter, scene, built)
         envelope_scene.set_view(self.plotter, self._view, self._side, zoom=VIEW_ZOOM)
         self.plotter.render()
-        self.drawn_labels = [lay.label for lay in scene.layers]
-        self.legend.setText(legend_html(envelope_scene.legend_entries(scene, built)))
+        self._shown = (scene, built)
+        self._show_legend(scene, built)
         self._wanted = None
         self.drawn.emit()
+
+    def _draw_ready(self) -> None:
+        payload, self._ready = self._ready, None
+        if payload is not None:
+            self._on_built("scene", payload)
+
+    def _show_legend(self, scene, built) -> None:
+        from awsapp.envelope.scene import legend_entries
+
+        self.drawn_labels = [lay.label for lay in scene.layers]
+        self.legend.setText(legend_html(legend_entries(scene, built)))
 
     def _on_failed(self, _key, message: str) -> None:
         self.window().statusBar().showMessage(QCoreApplication.translate(
@@ -304,7 +344,7 @@ class ViewPanel(QWidget):
 
     def is_idle(self) -> bool:
         """True when the figure shows the latest wish (nothing pending or being built)."""
-        return self._wanted is None and not self._runner.is_busy()
+        return self._wanted is None and not self._runner.is_busy() and self._ready is None
 
     def set_view(self, name: str) -> None:
         self._view = name

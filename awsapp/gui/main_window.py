@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import datetime as dt
 import json
+import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -66,6 +67,10 @@ from .tasks import TaskRunner
 from .training import TrainingBox, train_row
 
 PROGRESS_MS = 250  # shortest interval between two updates of the progress text
+TYPING_PAUSE_MS = 700
+"""The 3-D view draws only once the keys have paused this long: a render takes the GUI
+thread (the only one that may touch VTK) for 0.1-1 s on a loaded laptop, and a key pressed
+meanwhile would wait for it."""
 
 
 def open_database() -> tuple[Database | None, str]:
@@ -84,6 +89,7 @@ class MainWindow(QMainWindow):
                  parent=None):
         super().__init__(parent)
         self._report_process: QProcess | None = None
+        self._report_folder: Path | None = None
         self._preview = None
         self.patient = Patient()
         self.db = db
@@ -370,6 +376,8 @@ class MainWindow(QMainWindow):
         self.header.birth_date.picked.connect(self._birth_date_done)
         self.header.name.textEdited.connect(lambda *_: self._show_title())
         self.table.row_edited.connect(self._mark_dirty)
+        for typed in (self.table.row_edited, self.header.edited, self.arm.changed):
+            typed.connect(lambda *_: self.view.postpone(TYPING_PAUSE_MS))
         self.header.edited.connect(self._mark_dirty)
         self.arm.changed.connect(self._mark_dirty)
         self.arm.reference_changed.connect(self._mark_dirty)
@@ -569,7 +577,7 @@ class MainWindow(QMainWindow):
             return
         process = QProcess(self)
         args = ["report", str(source), "--out", str(pdf), "--settings", str(settings_file),
-                "--lang", i18n.current()]
+                "--lang", i18n.current(), "--progress"]
         process.setProgram(sys.executable)  # the frozen program takes commands directly
         if not getattr(sys, "frozen", False):
             args = ["-m", "awsapp", *args]
@@ -577,16 +585,45 @@ class MainWindow(QMainWindow):
         name = (patient.name or self.tr("patient")).replace(" ", "_").strip(".") \
             + self.tr("-report") + ".pdf"
         process.finished.connect(lambda code, _status: self._report_done(code, pdf, name))
+        process.errorOccurred.connect(lambda error: self._report_failed(process, error))
+        process.readyReadStandardOutput.connect(lambda: self._report_progress(process))
         self._report_process = process
+        self._report_folder = folder
         self.act_print.setEnabled(False)
         self.statusBar().showMessage(self.tr("Making the report…"))
         process.start()
+
+    def _report_progress(self, process: QProcess) -> None:
+        """The report process prints 'progress 0.60 envelopes' lines: show how far it is."""
+        lines = bytes(process.readAllStandardOutput()).decode(errors="replace").split()
+        shares = [lines[i + 1] for i, word in enumerate(lines[:-1]) if word == "progress"]
+        if shares:
+            self.statusBar().showMessage(self.tr("Making the report… {0} %").format(
+                i18n.number(100 * float(shares[-1]), ".0f")))
+
+    def _report_failed(self, process: QProcess, error) -> None:
+        """The report process could not start (or crashed before finishing): say so, and
+        let Print be used again."""
+        if error != QProcess.ProcessError.FailedToStart or process is not self._report_process:
+            return  # a crash ends in finished(), with its exit code
+        self._report_process = None
+        self.act_print.setEnabled(True)
+        self._remove_report_folder()
+        QMessageBox.warning(self, self.tr("Print"), self.tr(
+            "The report could not be made: {0}").format(process.errorString()))
+
+    def _remove_report_folder(self) -> None:
+        """The print job's folder holds the patient's data: it never outlives its use."""
+        folder, self._report_folder = self._report_folder, None
+        if folder is not None:
+            shutil.rmtree(folder, ignore_errors=True)
 
     def _report_done(self, code: int, pdf: Path, name: str) -> None:
         process, self._report_process = self._report_process, None
         self.act_print.setEnabled(True)
         if code != 0 or not pdf.exists():
             reason = bytes(process.readAllStandardError()).decode(errors="replace").strip()
+            self._remove_report_folder()
             QMessageBox.warning(self, self.tr("Print"), self.tr(
                 "The report could not be made: {0}").format(
                     reason.splitlines()[-1] if reason else self.tr("exit {0}").format(code)))
@@ -596,6 +633,7 @@ class MainWindow(QMainWindow):
         from .report_preview import ReportPreview
 
         self._preview = ReportPreview(pdf, self, suggested_name=name)
+        self._preview.finished.connect(lambda _result: self._remove_report_folder())
         self._preview.open()
 
     def show_help(self) -> None:
@@ -847,6 +885,7 @@ class MainWindow(QMainWindow):
         if self._report_process is not None:
             self._report_process.kill()
             self._report_process.waitForFinished(2000)
+        self._remove_report_folder()
         self.results.cancel_all()
         self.runner.shutdown()
         self.results.normal_runner.shutdown()

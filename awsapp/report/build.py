@@ -192,7 +192,7 @@ def _volume_notes(patient: Patient, summary: Summary, s: dict) -> list[str]:
 
 
 def _story(patient: Patient, summary: Summary, width: float, folder: Path, st: dict, s: dict,
-           clinic_name: str | None, printed: str, training: bool) -> list:
+           clinic_name: str | None, printed: str, training: bool, progress) -> list:
     story = []
     top = Table([[Paragraph(escape(clinic_name or ""), st["clinic"]),
                   Paragraph(escape(s["printed_on"].format(date=printed)), st["printed"])]],
@@ -226,10 +226,13 @@ def _story(patient: Patient, summary: Summary, width: float, folder: Path, st: d
                                               side_onto=s["side_onto"][side])), st["small"])
         story.append(KeepTogether(_envelope_block(layers, width, folder, st, s, backdrop)
                                   + [note, Spacer(1, 1 * mm), _legend(layers, width, st)]))
+        progress(0.6, "envelopes")
         story.append(KeepTogether(_sections_block(layers, width, st, s)
                                   + [Spacer(1, 1 * mm), _legend(layers, width, st)]))
+        progress(0.7, "sections")
 
     advice = gains_for(summary) if training else None
+    progress(0.8, "training")
     if advice is not None:
         story.append(KeepTogether(training_block(*advice, width, st, s)))
     surface = rsa_rows(summary, s)
@@ -255,13 +258,16 @@ def _story(patient: Patient, summary: Summary, width: float, folder: Path, st: d
 def build_report(patient: Patient, out_path, visits: list[int] | None = None,
                  settings: Settings | None = None, lang: str = "en", page_size: str = "A4",
                  results: dict | None = None, clinic_name: str | None = None,
-                 today: dt.date | None = None, training: bool = True) -> Path:
+                 today: dt.date | None = None, training: bool = True,
+                 progress=None) -> Path:
     """Write the patient's report to `out_path` and return its path.
 
     visits: indices into patient.visits shown in the pictures (default all); results: any
     precomputed WorkspaceResults keyed by visit index and "healthy" (others are computed,
     through the engine's cache); training: include "which motion to train" (about nine more
-    engine runs for the latest visit, cached on disk). Raises ValueError (UnknownLanguage)
+    engine runs for the latest visit, cached on disk); progress: called with (fraction,
+    stage) as the parts are made, e.g. for the window's status bar. Raises ValueError
+    (UnknownLanguage)
     for an unknown language, page size or visit index; the file is replaced only when the
     report is complete.
     """
@@ -274,7 +280,10 @@ def build_report(patient: Patient, out_path, visits: list[int] | None = None,
             raise ValueError(f"no visit {bad[0] + 1}: the patient has "
                              f"{len(patient.visits)} visit(s)")
     settings = settings or Settings()
+    progress = progress or (lambda fraction, stage: None)
+    progress(0.05, "results")
     summary = summarize(patient, settings, results, visits)
+    progress(0.3, "results")
     printed = fmt.date(today or dt.date.today(), s)
     st = make_styles()
     out_path = Path(out_path)
@@ -294,7 +303,8 @@ def build_report(patient: Patient, out_path, visits: list[int] | None = None,
                 doc.leftMargin, doc.bottomMargin, doc.width, doc.height, leftPadding=0,
                 rightPadding=0, topPadding=0, bottomPadding=0)])])
             story = _story(patient, summary, doc.width, Path(folder), st, s, clinic_name,
-                           printed, training)
+                           printed, training, progress)
+            progress(0.9, "pages")
             doc.build(story, canvasmaker=_footer_canvas(s, patient, settings, printed))
         os.replace(tmp_name, out_path)
     finally:

@@ -16,7 +16,12 @@ from PIL import Image
 
 from .summary import Layer
 
-PRINT_DPI = 300
+PRINT_DPI = 150
+"""Enough for soft translucent shapes 8 cm wide; at 300 dpi with twofold supersampling the
+two renders took 70 % of a report's time (11 s each on a loaded laptop)."""
+PEELS = 6
+"""Depth peels of a printed view: the visits and the healthy arm give up to six translucent
+surfaces one behind the other."""
 VIEWS = ("anterior", "posterior")
 HEALTHY_OPACITY = 0.15  # the healthy arm is the backdrop the visits are read against
 VISITS_OPACITY = 0.55
@@ -39,12 +44,14 @@ def render_views(layers: list[Layer], folder: Path, size_pt: tuple[float, float]
                                      opacity=HEALTHY_OPACITY if healthy_first and i == 0
                                      else visit_opacity)
                           for i, layer in enumerate(layers)],
-                  show_body=True, background="white", legend=False)
+                  show_body=True, background="white", legend=False, peels=PEELS)
     built = build(scene)  # mesh once, render every view from the same meshes
     size_px = tuple(int(round(v / 72 * PRINT_DPI)) for v in size_pt)
     big = tuple(int(round(v * OVERSCAN)) for v in size_px)
+    # the crop below scales the overscanned render down: that smooths the edges already
     raw = {view: np.asarray(Image.open(render_png(scene, folder / f"raw-{view}.png", size=big,
-                                                  view=view, built=built)).convert("RGB"))
+                                                  view=view, built=built, supersample=1)
+                                       ).convert("RGB"))
            for view in views}
     boxes = {view: _drawn_box(pixels) for view, pixels in raw.items()}
     scale = _crop_scale(boxes.values(), size_px, big)

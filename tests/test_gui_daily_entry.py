@@ -1,0 +1,322 @@
+"""Daily entry at a therapist's typing speed (issue 19): dates typed as written, the paper's
+focus order, the sheet leading the view and the comparison, feedback under load.
+
+Everything is typed with key presses (qtbot.keyClicks / keyClick), never set."""
+
+from __future__ import annotations
+
+import datetime as dt
+import subprocess
+import sys
+import time
+
+import pytest
+from PySide6.QtCore import QPoint, Qt, QTimer
+from PySide6.QtWidgets import QApplication, QLineEdit
+
+from awsapp.gui.fields import INVALID_STYLE
+from awsapp.records.demo import demo_patient
+from awsapp.records.patient import Patient
+from tests.gui_support import WAIT_MS, close_window, fresh_row, make_window, type_row
+
+TODAY = dt.date.today()
+BIRTH = [  # typed -> understood
+    ("12.3.1968", dt.date(1968, 3, 12)),
+    ("12. 3. 1968", dt.date(1968, 3, 12)),
+    ("12.3.68", dt.date(1968, 3, 12)),
+    ("12.03.1968.", dt.date(1968, 3, 12)),
+    ("12031968", dt.date(1968, 3, 12)),
+    ("1231968", dt.date(1968, 3, 12)),
+    ("1968-03-12", dt.date(1968, 3, 12)),
+    ("12/3/1968", dt.date(1968, 3, 12)),
+    ("12. marec 1968", dt.date(1968, 3, 12)),
+    ("12. marca 1968", dt.date(1968, 3, 12)),
+    ("12 March 1968", dt.date(1968, 3, 12)),
+    ("March 12, 1968", dt.date(1968, 3, 12)),
+]
+VISIT = [
+    ("3.11.2026", dt.date(2026, 11, 3)),
+    ("4.7.02", dt.date(2002, 7, 4)),
+    ("03112026", dt.date(2026, 11, 3)),
+    ("2026-11-03", dt.date(2026, 11, 3)),
+    ("3. nov. 2026", dt.date(2026, 11, 3)),
+]
+
+
+def line_texts(window) -> dict[str, str]:
+    """Every typed field of the form by name (to see that nothing else changed)."""
+    return {e.objectName(): e.text() for e in window.centralWidget().findChildren(QLineEdit)
+            if e.objectName() and not e.objectName().startswith("qt_")}
+
+
+def type_into(qtbot, edit, text: str) -> None:
+    """Click into the field, select what it holds, type `text`, press Tab."""
+    edit.setFocus()
+    qtbot.waitUntil(edit.hasFocus)
+    edit.selectAll()
+    qtbot.keyClicks(edit, text)
+    qtbot.keyClick(edit, Qt.Key.Key_Tab)
+
+
+@pytest.mark.parametrize(("field", "typed", "expected"),
+                         [("birth_date", t, d) for t, d in BIRTH] +
+                         [("V1_date", t, d) for t, d in VISIT])
+def test_a_date_typed_as_written_stays_in_its_field(qtbot, window, field, typed, expected):
+    edit = window.findChild(QLineEdit, field)
+    before = line_texts(window)
+    type_into(qtbot, edit, typed)
+    assert edit.error is None, edit.error
+    assert edit.value() == expected
+    assert edit.text() == f"{expected.day}.{expected.month}.{expected.year}"
+    after = line_texts(window)
+    assert {k: v for k, v in after.items() if k != field} == \
+        {k: v for k, v in before.items() if k != field}, "a date leaked into another field"
+    assert QApplication.focusWidget() is not edit  # Tab left the field, '.' did not
+
+
+REFUSED = [
+    ("birth_date", "31.2.1968", "There is no 31.2.1968: that month has 29 days"),
+    ("birth_date", "1.1.2099", "1.1.2099 is in the future"),
+    ("birth_date", "30.2.68", "There is no 30.2.1968: that month has 29 days"),
+    ("birth_date", "abc", "'abc' is not a date (write it like 12.3.1968)"),
+    ("birth_date", "1111968", "'1111968' can be read as 11.1.1968, 1.11.1968: write it with "
+                              "dots, e.g. 11.1.1968"),
+    ("birth_date", "12.13.1968", "There is no month 13"),
+    ("birth_date", "1.1.1850", "1.1.1850 is more than 130 years ago"),
+    ("V1_date", "32.1.2026", "There is no 32.1.2026: that month has 31 days"),
+    ("V1_date", "1.1.2099", "The visit date 1.1.2099 is in the future"),
+    ("V1_date", "12. smarec 2026", "'smarec' is not a month"),
+]
+
+
+@pytest.mark.parametrize(("field", "typed", "message"), REFUSED)
+def test_an_impossible_date_is_red_with_its_reason_and_kept(qtbot, window, field, typed,
+                                                           message):
+    edit = window.findChild(QLineEdit, field)
+    type_into(qtbot, edit, typed)
+    assert edit.text() == " ".join(typed.split())  # nothing typed is lost
+    assert edit.error == message and edit.toolTip() == message
+    assert edit.styleSheet() == INVALID_STYLE
+    assert edit.value() is None
+
+
+def test_a_visit_before_the_birth_date_is_refused_and_rechecked(qtbot, window):
+    birth, visit = window.header.birth_date, window.table.visits[0].date
+    type_into(qtbot, visit, "1.2.1960")
+    assert visit.error is None
+    type_into(qtbot, birth, "12.3.1968")
+    assert visit.error == "The visit 1.2.1960 is before the birth date 12.3.1968"
+    assert visit.text() == "1.2.1960"
+    type_into(qtbot, birth, "12.3.1958")  # the birth date corrected: the visit is fine
+    assert visit.error is None and visit.value() == dt.date(1960, 2, 1)
+
+
+def test_a_visit_date_becomes_today_with_the_rows_first_value(qtbot, window):
+    row = window.table.visits[1]
+    assert row.date.text() == ""
+    type_into(qtbot, row.edits["flexion"], "100")
+    assert row.date.value() == TODAY
+    type_into(qtbot, row.date, "4.12.2026")  # still editable
+    assert row.date.value() == dt.date(2026, 12, 4)
+    type_into(qtbot, row.edits["retroflexion"], "40")
+    assert row.date.value() == dt.date(2026, 12, 4)  # a date once there is kept
+
+
+def test_the_birth_calendar_opens_forty_years_back_and_a_click_takes_the_day(qtbot, window):
+    from PySide6.QtWidgets import QCalendarWidget
+
+    birth = window.header.birth_date
+    birth.calendar_action.trigger()
+    calendar = window.findChild(QCalendarWidget, "birth_date_calendar")
+    qtbot.waitUntil(calendar.isVisible)
+    assert calendar.yearShown() == TODAY.year - 40
+    day = calendar.selectedDate().addDays(3)
+    calendar.clicked.emit(day)
+    assert birth.value() == dt.date(day.year(), day.month(), day.day())
+    assert birth.error is None and not calendar.isVisible()
+
+
+PAPER_ORDER = ["name", "birth_date", "register_number", "diagnosis", "side", "height_cm"] + [
+    f"V{n}_{cell}" for n in range(1, 7) for cell in (
+        "date", "flexion", "retroflexion", "abduction", "adduction", "external_rotation",
+        "internal_rotation", "elbow_flexion", "elbow_extension", "mode")] + [
+    f"Vh_{cell}" for cell in (
+        "flexion", "retroflexion", "abduction", "adduction", "external_rotation",
+        "internal_rotation", "elbow_flexion", "elbow_extension", "mode")]
+
+
+def test_tab_walks_the_sheet_in_paper_order(qtbot, window):
+    window.header.name.setFocus()
+    qtbot.waitUntil(window.header.name.hasFocus)
+    walked = ["name"]
+    for _ in PAPER_ORDER[1:]:
+        qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_Tab)
+        walked.append(QApplication.focusWidget().objectName())
+    assert walked == PAPER_ORDER
+    for name in reversed(PAPER_ORDER[:-1]):  # Shift+Tab walks back the same way
+        qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_Backtab)
+        assert QApplication.focusWidget().objectName() == name
+
+
+def test_enter_moves_on_like_tab(qtbot, window):
+    for start, following in (("name", "birth_date"), ("birth_date", "register_number"),
+                             ("V1_flexion", "V1_retroflexion"), ("height_cm", "V1_date")):
+        edit = window.findChild(QLineEdit, start)
+        edit.setFocus()
+        qtbot.waitUntil(edit.hasFocus)
+        qtbot.keyClick(edit, Qt.Key.Key_Return)
+        assert QApplication.focusWidget().objectName() == following
+
+
+def test_the_title_follows_the_name_as_it_is_typed(qtbot, window):
+    edit = window.header.name
+    edit.setFocus()
+    qtbot.keyClicks(edit, "Novak Ana")
+    assert window.windowTitle().startswith("Novak Ana — ")
+
+
+def test_ctrl_n_starts_a_patient_in_the_name_and_ctrl_q_quits_after_saving(qtbot, db):
+    w = make_window(qtbot, Patient(height_cm=170.0, side="right"), db=db)
+    try:
+        type_into(qtbot, w.header.name, "Kranjc Eva")
+        qtbot.keyClick(w, Qt.Key.Key_N, Qt.KeyboardModifier.ControlModifier)
+        assert [p.name for p in db.list_patients()] == ["Kranjc Eva"]
+        assert w.header.name.text() == "" and w.header.name.hasFocus()
+        qtbot.keyClicks(w.header.name, "Zupan Luka")
+        qtbot.keyClick(w, Qt.Key.Key_Q, Qt.KeyboardModifier.ControlModifier)
+        qtbot.waitUntil(lambda: not w.isVisible())
+        assert sorted(p.name for p in db.list_patients()) == ["Kranjc Eva", "Zupan Luka"]
+    finally:
+        close_window(w)
+
+
+# --- the sheet leads the view ------------------------------------------------------------
+def shown(window) -> set[str]:
+    return set(window.controls.selected())
+
+
+def test_a_new_patients_view_follows_the_visits_as_they_are_typed(qtbot, window):
+    assert window.comparison.keys() == ("V1", "Vh") and shown(window) == {"Vh"}
+    with qtbot.waitSignal(window.results.result_ready, timeout=WAIT_MS):
+        type_row(qtbot, window.table.visits[0], fresh_row())
+    assert window.comparison.keys() == ("V1", "Vh") and shown(window) == {"V1", "Vh"}
+    with qtbot.waitSignal(window.results.result_ready, timeout=WAIT_MS):
+        type_row(qtbot, window.table.visits[1], fresh_row())
+    assert window.comparison.keys() == ("V2", "Vh") and shown(window) == {"V1", "V2", "Vh"}
+    qtbot.waitUntil(lambda: window.view.drawn_labels[:2] == [
+        f"V1  {TODAY.day}.{TODAY.month}.{TODAY.year}",
+        f"V2  {TODAY.day}.{TODAY.month}.{TODAY.year}"], timeout=WAIT_MS)
+
+
+def test_the_demo_and_a_reopened_patient_show_first_newest_and_reference(qtbot, db):
+    stored = demo_patient()
+    db.save_patient(stored)
+    for patient in (demo_patient(), db.load_patient(stored.id)):
+        w = make_window(qtbot, patient, db=db)
+        try:
+            assert w.comparison.keys() == ("V3", "Vh")
+            assert shown(w) == {"V1", "V3", "Vh"} and w.controls.follow.isChecked()
+        finally:
+            close_window(w)
+
+
+def click_box(qtbot, box) -> None:
+    """Click a check box on its square, where a therapist clicks it."""
+    qtbot.mouseClick(box, Qt.MouseButton.LeftButton, pos=QPoint(8, box.height() // 2))
+
+
+def test_the_therapists_pick_is_kept_with_the_patient(qtbot, db):
+    stored = demo_patient()
+    db.save_patient(stored)
+    w = make_window(qtbot, db.load_patient(stored.id), db=db)
+    try:
+        click_box(qtbot, w.controls.row_boxes["V2"])
+        assert shown(w) == {"V1", "V2", "V3", "Vh"} and not w.controls.follow.isChecked()
+    finally:
+        close_window(w)
+    kept = db.load_patient(stored.id)
+    assert kept.view_choice == {"rows": ["V1", "V2", "V3", "Vh"], "compare": ["V3", "Vh"]}
+    w = make_window(qtbot, kept, db=db)
+    try:
+        assert shown(w) == {"V1", "V2", "V3", "Vh"} and not w.controls.follow.isChecked()
+        click_box(qtbot, w.controls.follow)
+        assert shown(w) == {"V1", "V3", "Vh"} and w.controls.follow.isChecked()
+    finally:
+        close_window(w)
+    assert db.load_patient(stored.id).view_choice is None
+
+
+# --- feedback under load -----------------------------------------------------------------
+@pytest.fixture
+def two_busy_processes():
+    """Starts two CPU-bound processes, as a virus scan and a browser on a 2-core laptop."""
+    procs = []
+
+    def start() -> None:
+        procs.extend(subprocess.Popen([sys.executable, "-c", "while True: pass"])
+                     for _ in range(2))
+        time.sleep(0.5)
+
+    yield start
+    for proc in procs:
+        proc.kill()
+        proc.wait()
+
+
+def until_the_window_is_free(qtbot) -> float:
+    """Seconds until the event loop runs a timer posted now: what the window still had to do
+    (repaints, redraws) before it could show anything new."""
+    start = time.perf_counter()
+    fired = []
+    QTimer.singleShot(0, lambda: fired.append(time.perf_counter()))
+    qtbot.waitUntil(lambda: bool(fired), timeout=10_000)
+    return fired[0] - start
+
+
+def test_a_wrong_value_is_red_and_the_focus_on_within_100_ms_under_load(
+        qtbot, two_busy_processes):
+    w = make_window(qtbot, demo_patient())
+    try:
+        qtbot.waitUntil(lambda: len(w.results.current_keys()) == 4 and w.view.is_idle(),
+                        timeout=4 * WAIT_MS)
+        two_busy_processes()
+        row = w.table.visits[0]
+        for cell, wrong in (("flexion", "190"), ("abduction", "abc"), ("adduction", "-5"),
+                            ("internal_rotation", "200")):
+            edit = row.edits[cell]
+            edit.setFocus()
+            qtbot.waitUntil(edit.hasFocus)
+            edit.selectAll()
+            qtbot.keyClicks(edit, wrong)
+            start = time.perf_counter()
+            qtbot.keyClick(edit, Qt.Key.Key_Tab)
+            leave = time.perf_counter() - start
+            free = until_the_window_is_free(qtbot)
+            assert edit.error and edit.styleSheet() == INVALID_STYLE
+            assert QApplication.focusWidget() is not edit
+            assert leave + free < 0.1, f"{cell}: {1000 * (leave + free):.0f} ms"
+            qtbot.wait(300)  # the row's redraw of the figure (stale) happens meanwhile
+    finally:
+        close_window(w)
+
+
+def test_the_print_preview_appears_within_5_s_when_the_window_has_its_results(
+        qtbot, monkeypatch):
+    from awsapp.gui import report_preview
+
+    opened = []
+    monkeypatch.setattr(report_preview.ReportPreview, "open", lambda self: opened.append(self))
+    w = make_window(qtbot, demo_patient())
+    try:
+        qtbot.waitUntil(lambda: len(w.results.current_keys()) == 4 and w.view.is_idle()
+                        and not w.train_runner.is_busy(), timeout=4 * WAIT_MS)
+        start = time.perf_counter()
+        with qtbot.waitSignal(w.report_ready, timeout=60_000):
+            w.print_report()
+        elapsed = time.perf_counter() - start
+        assert len(opened) == 1
+        assert elapsed < 5.0, f"the preview took {elapsed:.1f} s"
+        for page in opened:
+            page.close()
+    finally:
+        close_window(w)
