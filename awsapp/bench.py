@@ -22,9 +22,15 @@ from functools import partial
 
 import numpy as np
 
-from awsapp.engine import kernels as K
+from awsapp.engine import params
 from awsapp.engine.inputs import parse_sheet
-from awsapp.engine.settings import PAPER_SETTINGS, PRECISE_SETTINGS, Settings
+from awsapp.engine.limits import flexion_range, rotation_range
+from awsapp.engine.settings import (
+    PAPER_SETTINGS,
+    PRECISE_SETTINGS,
+    SC_PAPER_SETTINGS,
+    Settings,
+)
 from awsapp.engine.training import training_gains
 from awsapp.engine.volume import grid_geometry, parameter_vector, pose_domain
 from awsapp.engine.workspace import compute
@@ -48,7 +54,8 @@ def _median_time(fn, repeat: int) -> tuple[float, object]:
 
 
 # ------------------------------------------------------------------------------------------
-# The plain-numpy baseline: same model, same sweep, same cube refinement, no compiled code.
+# The plain-numpy baseline: same model, same sweep, same cube refinement, no compiled loops
+# (the limit formulas are the engine's own, evaluated once per angle pair).
 # ------------------------------------------------------------------------------------------
 
 def _segment_hits_cylinder_np(p0, p1, cy, ra, rb, zlo, zhi):
@@ -83,11 +90,11 @@ def _segment_hits_sphere_np(p0, p1, cy, cz, r):
 
 
 def _hits_body_np(P, p0, p1):
-    return (_segment_hits_cylinder_np(p0, p1, P[K.P_TCY], P[K.P_TA], P[K.P_TB],
-                                      P[K.P_TBOT], P[K.P_TTOP])
-            | _segment_hits_cylinder_np(p0, p1, P[K.P_HCY], P[K.P_NR], P[K.P_NR],
-                                        P[K.P_TTOP] - 1e-6, P[K.P_NTOP])
-            | _segment_hits_sphere_np(p0, p1, P[K.P_HCY], P[K.P_HCZ], P[K.P_HR]))
+    return (_segment_hits_cylinder_np(p0, p1, P[params.P_TCY], P[params.P_TA], P[params.P_TB],
+                                      P[params.P_TBOT], P[params.P_TTOP])
+            | _segment_hits_cylinder_np(p0, p1, P[params.P_HCY], P[params.P_NR], P[params.P_NR],
+                                        P[params.P_TTOP] - 1e-6, P[params.P_NTOP])
+            | _segment_hits_sphere_np(p0, p1, P[params.P_HCY], P[params.P_HCZ], P[params.P_HR]))
 
 
 def _lin(lo, width, step):
@@ -107,12 +114,13 @@ def plain_numpy_volume(inputs, settings) -> float:
                   seg.forearm * np.sin(e)], axis=1)
     points = []
     for a in _lin(lim.Am, lim.AM - lim.Am, step):
-        f_lo, f_w = lim.Fm + a / 3, lim.FM - a / 6 - lim.Fm - a / 3
+        f_lo, f_hi = flexion_range(lim.Fm, lim.FM, a)
+        f_w = f_hi - f_lo
         if f_w < 0:
             continue
         for f in _lin(f_lo, f_w, step):
-            r_lo = lim.Rm + 7 * a / 9 - f / 9 + 2 * a * f / 810
-            r_w = lim.RM + 4 * a / 9 - 5 * f / 9 + 5 * a * f / 810 - r_lo
+            r_lo, r_hi = rotation_range(lim.Rm, lim.RM, a, f)
+            r_w = r_hi - r_lo
             if r_w < 0:
                 continue
             r = np.radians(_lin(r_lo, r_w, step))
@@ -195,7 +203,9 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     sheet = [_arm(row[1:]) for row in TABLE_1] + [healthy]
     compute(healthy, PAPER_SETTINGS, cache=None)  # compile / load the kernels
     compute(healthy, PRECISE_SETTINGS, cache=None)
+    compute(healthy, SC_PAPER_SETTINGS, cache=None)
     paper_s, paper = _median_time(lambda: compute(healthy, PAPER_SETTINGS, cache=None), repeat)
+    sc_s, sc = _median_time(lambda: compute(healthy, SC_PAPER_SETTINGS, cache=None), repeat)
     precise_s, precise = _median_time(lambda: compute(healthy, PRECISE_SETTINGS, cache=None),
                                       max(3, repeat // 2))
     sheet_s, sheet_results = _median_time(
@@ -208,6 +218,8 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     report = {
         "paper_settings_healthy_s": paper_s,
         "paper_settings_healthy_dm3": paper.volume_dm3,
+        "sc_paper_settings_healthy_s": sc_s,
+        "sc_paper_settings_healthy_dm3": sc.volume_dm3,
         "precise_healthy_s": precise_s,
         "precise_healthy_dm3": precise.volume_dm3,
         "precise_healthy_error_dm3": precise.error_dm3,
@@ -228,6 +240,7 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
         return 0
     rows = [
         ("healthy arm, paper settings (5°, ν 10 %)", paper_s, paper.volume_dm3),
+        ("healthy arm, shoulder complex, paper settings", sc_s, sc.volume_dm3),
         ("healthy arm, precise (ν 1 %)", precise_s, precise.volume_dm3),
         ("whole sheet (3 visits + healthy), paper settings", sheet_s, None),
         ("plain numpy, healthy arm, paper settings", plain_s, plain_volume),

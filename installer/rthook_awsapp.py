@@ -7,7 +7,7 @@ the executable (sys.frozen) and writes it to the user's own cache folder (~/.cac
 %LOCALAPPDATA%\\numba, ~/Library/Caches/numba), never into the read-only bundle: the first
 computation compiles the kernels once, every later start loads them. NUMBA_CACHE_DIR would
 not help here: its locator needs the kernels' source file, and in the bundle a function's
-file name is relative ("awsapp/engine/kernels.py"), so numba skips that locator anyway.
+file name is relative ("awsapp/engine/forward.py"), so numba skips that locator anyway.
 """
 
 import os

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from awsapp.engine import kernels as K
+from awsapp.engine.forward import pose, pose_angles
+from awsapp.engine.inverse import reachable_points
 from awsapp.engine.limits import (
     elevation_range,
     flexion_range,
@@ -46,7 +47,7 @@ def test_kernel_matches_numpy_reference(order):
     rng = np.random.default_rng(7)
     out = np.zeros(9)
     for a, f, r, e in rng.uniform(-150, 150, (50, 4)):
-        K.pose_angles(P, a, f, r, e, 0.0, 0.0, out)
+        pose_angles(P, a, f, r, e, 0.0, 0.0, out)
         ref = wrist_position(a, f, r, e, seg.shoulder_girdle, seg.upper_arm, seg.forearm, order)
         assert np.allclose(out[6:], ref)
         assert np.isclose(np.linalg.norm(out[3:6] - out[:3]), seg.upper_arm)
@@ -55,19 +56,21 @@ def test_kernel_matches_numpy_reference(order):
 def test_reference_pose_in_the_kernel():
     inputs = arm("W_R0")
     out = np.zeros(9)
-    K.pose_angles(parameter_vector(inputs, Settings()), 0, 0, 0, 0, 0, 0, out)
+    pose_angles(parameter_vector(inputs, Settings()), 0, 0, 0, 0, 0, 0, out)
     seg = inputs.segments
     assert np.allclose(out[6:], [-seg.shoulder_girdle, seg.forearm, -seg.upper_arm])
 
 
 def test_coupled_limits_at_chosen_angles():
     lim = arm("W_R0").limits  # F -60..170, A -10..170, R -60..90
-    assert flexion_range(lim, 30) == pytest.approx((-50, 165))
-    lo, hi = rotation_range(lim, 90, 45)
+    assert flexion_range(lim.Fm, lim.FM, 30) == pytest.approx((-50, 165))
+    lo, hi = rotation_range(lim.Rm, lim.RM, 90, 45)
     assert lo == pytest.approx(-60 + 70 - 5 + 10)
     assert hi == pytest.approx(90 + 40 - 25 + 25)
-    assert humeral_elevation(90, 0) == pytest.approx(90)
-    assert humeral_elevation(0, -30) == pytest.approx(-30)
+    assert humeral_elevation(0.0, -1.0) == 0  # hanging
+    assert humeral_elevation(0.0, 0.0) == pytest.approx(90)  # horizontal, sideways
+    s30, c30 = np.sin(np.radians(30)), np.cos(np.radians(30))
+    assert humeral_elevation(-s30, -c30) == pytest.approx(-30)  # 30° behind the body
     assert girdle_length_ratio(0) == 1
     assert elevation_range(0) == (-14, 30) and protraction_range(0) == (-26, 30)
     assert girdle_length_ratio(100) == pytest.approx(-0.16 + 0.03 + 1)
@@ -77,7 +80,7 @@ def test_shoulder_complex_moves_the_shoulder_within_its_range():
     inputs = arm("W_R0")
     P = parameter_vector(inputs, Settings(model="shoulder-complex"))
     out = np.zeros(9)
-    K.pose_angles(P, 90, 0, 0, 0, 1.0, 0.5, out)  # full girdle elevation at 90° abduction
+    pose_angles(P, 90, 0, 0, 0, 1.0, 0.5, out)  # full girdle elevation at 90° abduction
     phi = 90
     de = elevation_range(phi)[1]
     rp = sum(protraction_range(phi)) / 2
@@ -92,11 +95,11 @@ def test_body_collision_blocks_arm_through_trunk():
     P = parameter_vector(inputs, Settings())
     out = np.zeros(9)
     # adduct the straight arm across the chest at shoulder height: through the trunk
-    assert K.pose_angles(P, -90, 0, 0, -90, 0, 0, out) == 2
+    assert pose_angles(P, -90, 0, 0, -90, 0, 0, out) == 2
     # hanging by the side is clear of the body
-    assert K.pose_angles(P, 0, 0, 0, -90, 0, 0, out) == 0
+    assert pose_angles(P, 0, 0, 0, -90, 0, 0, out) == 0
     P_off = parameter_vector(inputs, Settings(body=BodySettings(enabled=False)))
-    assert K.pose_angles(P_off, -90, 0, 0, -90, 0, 0, out) == 0
+    assert pose_angles(P_off, -90, 0, 0, -90, 0, 0, out) == 0
 
 
 @pytest.mark.parametrize("order", ["RR*RA*RF", "RA*RF*RR"])
@@ -107,10 +110,10 @@ def test_inverse_test_accepts_every_forward_pose(order):
     out, u, pts = np.zeros(9), np.zeros(6), []
     while len(pts) < 3000:
         u[:4] = rng.random(4)
-        if K.pose(P, u, out) == 0:
+        if pose(P, u, out) == 0:
             pts.append(out[6:].copy())
     res = np.zeros(len(pts), dtype=np.uint8)
-    K.reachable_points(P, np.array(pts), res)
+    reachable_points(P, np.array(pts), res)
     assert res.all()
 
 
@@ -120,5 +123,5 @@ def test_inverse_test_rejects_points_out_of_reach_and_inside_body():
     seg = inputs.segments
     far = np.array([[-seg.shoulder_girdle, 0, -(seg.reach + 1)], [0.0, 0.0, -20.0]])
     res = np.ones(2, dtype=np.uint8)
-    K.reachable_points(P, far, res)  # beyond reach; in the middle of the trunk
+    reachable_points(P, far, res)  # beyond reach; in the middle of the trunk
     assert not res.any()

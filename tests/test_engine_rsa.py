@@ -145,7 +145,7 @@ def test_girdle_models_read_the_occupancy(monkeypatch):
         raise AssertionError("exact test used for a girdle model")
 
     monkeypatch.setattr(workspace, "compute", lambda inputs, settings: Fake())
-    monkeypatch.setattr(rsa.K, "reachable_points", refuse)
+    monkeypatch.setattr(rsa, "reachable_points", refuse)
     r = relative_surface_area(parse_sheet(FULL), Settings(model="shoulder-complex"))
     assert r["total"] == pytest.approx(1.0, abs=1e-9)
 

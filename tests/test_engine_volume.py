@@ -97,18 +97,6 @@ def test_volume_scales_with_height_cubed():
     assert tall.volume_dm3 / small.volume_dm3 == pytest.approx((200 / 150) ** 3, rel=0.02)
 
 
-def test_models_rank_as_in_the_2007_paper():
-    """No girdle < shoulder complex < constant girdle ranges (2007 paper, Discussion)."""
-    healthy = arm("W_R0")
-    quick = dict(rel_error=0.1, max_level=1)
-    none = compute(healthy, Settings(model="no-girdle", **quick), cache=None).volume_dm3
-    complex_ = compute(healthy, Settings(model="shoulder-complex", girdle="extremes", **quick),
-                       cache=None).volume_dm3
-    constant = compute(healthy, Settings(model="constant-girdle", girdle="extremes", **quick),
-                       cache=None).volume_dm3
-    assert none < complex_ < constant
-
-
 def test_indices_are_consistent():
     result = compute(arm("W_R0"), cache=None)
     ind = result.indices

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from awsapp.engine import kernels as K
+from awsapp.engine.forward import pose
 from awsapp.engine.settings import Settings
 from awsapp.engine.volume import parameter_vector
 from awsapp.envelope.body import (
@@ -87,7 +87,7 @@ def test_engine_pose_matches_the_papers_rotation_matrices(left, order, angles):
     assert joints[2] == pytest.approx(r_sg + R @ r_h, abs=1e-9)
     assert joints[3] == pytest.approx(r_sg + R @ (r_h + r_f), abs=1e-9)
     out = np.zeros(9)
-    K.pose(parameter_vector(left, settings), np.append(u, [0.5, 0.5]), out)
+    pose(parameter_vector(left, settings), np.append(u, [0.5, 0.5]), out)
     assert joints[1:].ravel() == pytest.approx(out)
 
 

@@ -6,7 +6,16 @@ import json
 
 from awsapp.cli import UsageError
 from awsapp.engine.inputs import InputError, parse_sheet
-from awsapp.engine.settings import GIRDLE_MODES, METHODS, MODELS, ROTATION_ORDERS, Settings
+from awsapp.engine.settings import (
+    COUNTINGS,
+    GIRDLE_ALIASES,
+    GIRDLE_MODES,
+    METHODS,
+    MODELS,
+    ROTATION_ORDERS,
+    STOP_RULES,
+    Settings,
+)
 
 ANGLE_OPTIONS = ("flexion", "retroflexion", "abduction", "adduction", "external_rotation",
                  "internal_rotation", "elbow_flexion", "elbow_extension")
@@ -27,8 +36,14 @@ def add_parser(sub) -> None:
     p.add_argument("--forearm", metavar="CM", dest="forearm_cm")
     p.add_argument("--shoulder-girdle", metavar="CM", dest="shoulder_girdle_cm")
     p.add_argument("--model", default=Settings.model, choices=MODELS)
-    p.add_argument("--rotation-order", default=Settings.rotation_order, choices=ROTATION_ORDERS)
-    p.add_argument("--girdle", default=Settings.girdle, choices=GIRDLE_MODES)
+    p.add_argument("--rotation-order", choices=ROTATION_ORDERS,
+                   help="default: the model's own (README, How the model works)")
+    p.add_argument("--girdle", choices=GIRDLE_MODES + tuple(GIRDLE_ALIASES),
+                   help="default: the model's own; 'mean' is the old name of 'middle'")
+    p.add_argument("--counting", choices=COUNTINGS,
+                   help="how the paper method counts cubes; default: the model's own")
+    p.add_argument("--stop-rule", choices=STOP_RULES,
+                   help="when the paper method stops splitting; default: the model's own")
     p.add_argument("--method", default=Settings.method, choices=METHODS)
     p.add_argument("--no-body", action="store_true", help="ignore collisions with the body")
     p.add_argument("--rel-error", default=Settings.rel_error, metavar="NU",
@@ -55,7 +70,8 @@ def settings_from_args(args) -> Settings:
 
     try:
         return Settings(model=args.model, rotation_order=args.rotation_order,
-                        girdle=args.girdle, method=args.method,
+                        girdle=args.girdle, counting=args.counting,
+                        stop_rule=args.stop_rule, method=args.method,
                         resolution_deg=_float(args.resolution, "resolution"),
                         rel_error=_float(args.rel_error, "rel-error"),
                         max_level=int(_float(args.max_level, "max-level")),

@@ -1,6 +1,6 @@
 """The continuum volume: cube refinement with an exact reachability test at cube corners.
 
-For models whose shoulder does not move (simplified, no-girdle), `kernels.reach_margin`
+For models whose shoulder does not move (simplified, no-girdle), `inverse.reach_margin`
 decides for any point whether the wrist can be there, by searching the circle of elbow
 positions that put it there. Cubes are classified by their eight corners: all reachable is
 inner, none reachable is empty, mixed is surface. Surface cubes are split into eight and
@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import kernels as K
+from .grid import HIT
+from .inverse import reachable_points
 
 _OFF3 = np.stack(np.meshgrid(range(3), range(3), range(3), indexing="ij"), -1).reshape(-1, 3)
 _EVEN = np.all(_OFF3 % 2 == 0, axis=1)
@@ -36,7 +37,7 @@ def _reachable(runner, P, pts, span):
     parts = [(i, min(len(pts), i + step)) for i in range(0, len(pts), step)]
 
     def work(part):
-        K.reachable_points(P, pts[part[0]:part[1]], out[part[0]:part[1]])
+        reachable_points(P, pts[part[0]:part[1]], out[part[0]:part[1]])
         return part[1] - part[0]
 
     runner.map(work, parts or [(0, 0)], span)
@@ -50,7 +51,7 @@ def first_level(runner, P, origin, h, n, hit_grid, span):
     mask = np.zeros((n, n, n), dtype=np.uint8)
     for b, (i, j, k) in enumerate(_CORNERS):
         mask |= inside[i:i + n, j:j + n, k:k + n] * np.uint8(1 << b)
-    hit = hit_grid == K.HIT
+    hit = hit_grid == HIT
     return (*_classify(mask, np.argwhere((mask > 0) | hit), hit), len(lattice))
 
 

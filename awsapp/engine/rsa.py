@@ -34,7 +34,7 @@ Deviations, all because the model knows more than a camera:
   far enough inside that the sampled directions are not decided by round-off.
 - The shoulder is the model's glenohumeral centre at rest, not a tracked joint; the arm
   length is dH + dF (glenohumeral centre to wrist).
-- Reachability is the engine's exact test (`kernels.reachable_points`) for the models
+- Reachability is the engine's exact test (`inverse.reachable_points`) for the models
   without a girdle; the girdle models move the shoulder, which that test does not, so for
   them the computed occupancy field is read instead (reached where at least half a cell).
 
@@ -48,8 +48,8 @@ import math
 
 import numpy as np
 
-from . import kernels as K
 from .inputs import ArmInputs
+from .inverse import reachable_points
 from .settings import Settings
 from .volume import Occupancy, has_girdle, parameter_vector
 
@@ -96,7 +96,7 @@ def _reached(inputs: ArmInputs, settings: Settings, pts: np.ndarray) -> np.ndarr
         return occupancy_reached(compute(inputs, settings).occupancy, pts)
     left = pts * np.array([-1.0, 1.0, 1.0]) if inputs.side == "right" else pts
     out = np.zeros(len(left), dtype=np.uint8)
-    K.reachable_points(parameter_vector(inputs, settings), np.ascontiguousarray(left), out)
+    reachable_points(parameter_vector(inputs, settings), np.ascontiguousarray(left), out)
     return out.astype(bool)
 
 

@@ -26,7 +26,7 @@ import math
 import numpy as np
 
 from .inputs import ArmInputs
-from .kernels import reachable_points
+from .inverse import reachable_points
 from .settings import BodySettings, Settings
 from .translatable import QT_TRANSLATE_NOOP
 from .volume import has_girdle, parameter_vector

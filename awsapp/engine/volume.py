@@ -24,10 +24,39 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import kernels as K
+from .grid import CANDIDATE, INNER, SURFACE, classify, pool_hits, refine_grid
 from .inputs import ArmInputs
-from .limits import elevation_range, girdle_length_ratio, protraction_range
+from .limits import girdle_ranges, girdle_reach, limit_extent
+from .params import (
+    MODEL_CODES,
+    ORDER_CODES,
+    P_AM,
+    P_AMAX,
+    P_BODY,
+    P_DF,
+    P_DH,
+    P_DSG,
+    P_EMAX,
+    P_HCY,
+    P_HCZ,
+    P_HR,
+    P_MODEL,
+    P_NR,
+    P_NTOP,
+    P_ORDER,
+    P_RM,
+    P_RMAX,
+    P_RSCAN_HI,
+    P_RSCAN_LO,
+    P_SIZE,
+    P_TA,
+    P_TB,
+    P_TBOT,
+    P_TCY,
+    P_TTOP,
+)
 from .settings import Settings
+from .sweep import sweep_points
 
 
 class Cancelled(Exception):
@@ -81,33 +110,27 @@ def parameter_vector(inputs: ArmInputs, settings: Settings) -> np.ndarray:
     seg = inputs.segments
     H = inputs.height_cm
     b = settings.body
-    P = np.zeros(K.P_SIZE)
-    P[K.P_MODEL] = K.MODEL_CODES[settings.model]
-    P[K.P_ORDER] = K.ORDER_CODES[settings.rotation_order]
-    P[K.P_AM:K.P_EMAX + 1] = [lim.Am, lim.AM, lim.Fm, lim.FM, lim.Rm, lim.RM, lim.EFm, lim.EFM]
-    P[K.P_DSG], P[K.P_DH], P[K.P_DF] = seg.shoulder_girdle, seg.upper_arm, seg.forearm
-    P[K.P_BODY] = 1.0 if b.enabled else 0.0
-    P[K.P_TA], P[K.P_TB] = b.trunk_width * H / 2, b.trunk_depth * H / 2
-    P[K.P_TCY], P[K.P_TTOP], P[K.P_TBOT] = b.trunk_center_y * H, b.trunk_top * H, b.trunk_bottom * H
-    P[K.P_NR], P[K.P_NTOP] = b.neck_radius * H, b.neck_top * H
-    P[K.P_HR], P[K.P_HCZ], P[K.P_HCY] = b.head_radius * H, b.head_center_z * H, b.head_center_y * H
-    P[K.P_RSCAN_LO], P[K.P_RSCAN_HI] = rotation_span(lim, settings.model)
+    P = np.zeros(P_SIZE)
+    P[P_MODEL] = MODEL_CODES[settings.model]
+    P[P_ORDER] = ORDER_CODES[settings.rotation_order]
+    P[P_AM:P_EMAX + 1] = [lim.Am, lim.AM, lim.Fm, lim.FM, lim.Rm, lim.RM, lim.EFm, lim.EFM]
+    P[P_DSG], P[P_DH], P[P_DF] = seg.shoulder_girdle, seg.upper_arm, seg.forearm
+    P[P_BODY] = 1.0 if b.enabled else 0.0
+    P[P_TA], P[P_TB] = b.trunk_width * H / 2, b.trunk_depth * H / 2
+    P[P_TCY], P[P_TTOP], P[P_TBOT] = b.trunk_center_y * H, b.trunk_top * H, b.trunk_bottom * H
+    P[P_NR], P[P_NTOP] = b.neck_radius * H, b.neck_top * H
+    P[P_HR], P[P_HCZ], P[P_HCY] = b.head_radius * H, b.head_center_z * H, b.head_center_y * H
+    P[P_RSCAN_LO], P[P_RSCAN_HI] = rotation_span(P)
     return P
 
 
-def rotation_span(lim, model: str) -> tuple[float, float]:
-    """Lowest and highest rotation angle the coupled limits allow anywhere (degrees)."""
-    if model == "no-girdle":
-        return lim.Rm, lim.RM
-    a = np.linspace(lim.Am, lim.AM, 91)[:, None]
-    uf = np.linspace(0.0, 1.0, 91)[None, :]
-    f = lim.Fm + a / 3 + uf * (lim.FM - lim.Fm - a / 2)
-    lo = lim.Rm + 7 * a / 9 - f / 9 + 2 * a * f / 810
-    hi = lim.RM + 4 * a / 9 - 5 * f / 9 + 5 * a * f / 810
-    ok = hi >= lo
-    if not ok.any():
-        return lim.Rm, lim.RM
-    return float(lo[ok].min()) - 1.0, float(hi[ok].max()) + 1.0
+def rotation_span(P: np.ndarray) -> tuple[float, float]:
+    """Lowest and highest rotation angle the limits allow anywhere, with 1° to spare
+    (degrees): the range the inverse test scans."""
+    _, _, lo, hi = limit_extent(P, P[P_AM], P[P_AMAX], 91)
+    if lo > hi:
+        return P[P_RM], P[P_RMAX]
+    return lo - 1.0, hi + 1.0
 
 
 def has_girdle(settings: Settings) -> bool:
@@ -118,45 +141,26 @@ def has_girdle(settings: Settings) -> bool:
 class Domain:
     """Largest width (degrees) of each swept range, and the girdle's reach."""
 
-    widths: np.ndarray  # A, F, R, E and, when the girdle is swept, its two angles
+    widths: np.ndarray  # A, F, R, E and, for girdle models, the girdle's two angles
     girdle_shift_cm: float  # how far the girdle can move the shoulder from rest
+
+
+CORNERS = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+MIDDLE = np.full((1, 2), 0.5)
 
 
 def pose_domain(inputs: ArmInputs, settings: Settings) -> Domain:
     lim = inputs.limits
-    seg = inputs.segments
-    if settings.model == "no-girdle":
-        wf, wr = lim.FM - lim.Fm, lim.RM - lim.Rm
-    else:
-        a = np.linspace(lim.Am, lim.AM, 181)
-        wf = float(np.max(lim.FM - lim.Fm - a / 2.0))
-        aa, uf = np.meshgrid(a, np.linspace(0, 1, 181), indexing="ij")
-        ff = lim.Fm + aa / 3 + uf * (lim.FM - lim.Fm - aa / 2)
-        lo = lim.Rm + 7 * aa / 9 - ff / 9 + 2 * aa * ff / 810
-        hi = lim.RM + 4 * aa / 9 - 5 * ff / 9 + 5 * aa * ff / 810
-        wr = float(np.max(hi - lo))
+    P = parameter_vector(inputs, settings)
+    wf, wr, _, _ = limit_extent(P, lim.Am, lim.AM, 181)
     widths = [lim.AM - lim.Am, wf, max(wr, 0.0), lim.EFM - lim.EFm]
     shift = 0.0
     if has_girdle(settings):
-        phi = np.linspace(-180, 180, 721)
-        if settings.model == "shoulder-complex":
-            de_lo, de_hi = elevation_range(phi)
-            rp_lo, rp_hi = protraction_range(phi)
-            ratio = girdle_length_ratio(phi)
-        else:
-            de_lo, de_hi = np.full_like(phi, -14.0), np.full_like(phi, 30.0)
-            rp_lo, rp_hi = np.full_like(phi, -26.0), np.full_like(phi, 30.0)
-            ratio = np.ones_like(phi)
-        d = seg.shoulder_girdle * ratio
-        # farthest the shoulder can get from rest: corners of the girdle range at every φ
-        for de in (de_lo, de_hi):
-            for rp in (rp_lo, rp_hi):
-                x = -d * np.cos(np.radians(rp)) * np.cos(np.radians(de))
-                y = d * np.sin(np.radians(rp))
-                z = d * np.cos(np.radians(rp)) * np.sin(np.radians(de))
-                shift = max(shift, float(np.max(np.hypot(np.hypot(x + seg.shoulder_girdle, y),
-                                                         z))))
-        widths += [float(np.max(de_hi - de_lo)), float(np.max(rp_hi - rp_lo))]
+        ranges = np.array([girdle_ranges(P, phi) for phi in np.linspace(-180, 180, 721)])
+        widths += [float(np.max(ranges[:, 1] - ranges[:, 0])),
+                   float(np.max(ranges[:, 3] - ranges[:, 2]))]
+        # farthest the shoulder gets from rest: the middle, or the corners of the ranges
+        shift = girdle_reach(P, MIDDLE if settings.girdle == "middle" else CORNERS)
     return Domain(np.array(widths), shift)
 
 
@@ -273,10 +277,10 @@ class _Problem:
     def girdle_rows(self) -> np.ndarray:
         """Girdle coordinates visited for each humeral orientation by the sweep."""
         st = self.settings
-        if not has_girdle(st) or st.girdle == "mean":  # one shoulder position per pose
-            return np.full((1, 2), 0.5)
+        if not has_girdle(st) or st.girdle == "middle":  # one shoulder position per pose
+            return MIDDLE
         if st.girdle == "extremes":
-            return np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+            return CORNERS
         # sweep: both girdle angles in steps of at most the resolution
         w = self.dom.widths[4:6]
         counts = np.maximum(1, np.ceil(w / st.resolution_deg - 1e-9)).astype(int)
@@ -304,7 +308,7 @@ class _Problem:
         def work(chunk):
             rows = 0 if keep == "none" else (chunk[1] - chunk[0]) * per_a // stride + 1
             out = np.empty((rows, 3))
-            written, visited = K.sweep_points(self.P, chunk[0], chunk[1], n_a, step, girdle,
+            written, visited = sweep_points(self.P, chunk[0], chunk[1], n_a, step, girdle,
                                               self.origin, h, grid, out, stride)
             return visited, out[:written]
 
@@ -341,33 +345,48 @@ def _not_converged_note(settings: Settings) -> list[str]:
 
 
 def _forward(prob: _Problem, runner: _Runner) -> VolumeResult:
-    """The papers' method: a fixed sweep, its hits pooled (or swept again) at every level."""
+    """The papers' method: a fixed sweep, its hits pooled (or swept again) at every level.
+
+    Counting "half-surface" (2004 eq. 14): V = V_I + V_S/2, ± V_S/2; "every-cube" (2007
+    section 2.2): V = V_I + V_S, every cube holding a point, ± V_S. Stop rule "change"
+    (2004 eq. 15): the relative change of V is below ν; "surface-share" (2007): the
+    relative error V_S/V is below ν.
+    """
     st = prob.settings
+    share = 0.5 if st.counting == "half-surface" else 1.0  # of a surface cube in V
+
+    def done(levels: list[Level]) -> bool:
+        if st.stop_rule == "change":
+            return _stop(levels, st.rel_error)
+        last = levels[-1]
+        return last.volume_cm3 > 0 and last.surface_cm3 / last.volume_cm3 < st.rel_error
+
     n, h = prob.n0, prob.h0
-    grid = np.full((n, n, n), K.CANDIDATE, dtype=np.uint8)
-    hits = np.full((n << HIT_LEVEL,) * 3, K.CANDIDATE, dtype=np.uint8)
+    grid = np.full((n, n, n), CANDIDATE, dtype=np.uint8)
+    hits = np.full((n << HIT_LEVEL,) * 3, CANDIDATE, dtype=np.uint8)
     poses, points = prob.sweep(runner, hits, h / 2 ** HIT_LEVEL, prob.span(0))
-    K.pool_hits(hits, 2 ** HIT_LEVEL, grid)
-    surface, inner = K.classify(grid)
+    pool_hits(hits, 2 ** HIT_LEVEL, grid)
+    surface, inner = classify(grid)
     inner_cm3 = inner * h ** 3
-    levels = [Level(n, h, inner_cm3, surface * h ** 3, inner_cm3 + surface * h ** 3 / 2, poses)]
+    levels = [Level(n, h, inner_cm3, surface * h ** 3, inner_cm3 + share * surface * h ** 3,
+                    poses)]
     level = 0
-    while level < st.max_level and surface > 0 and not _stop(levels, st.rel_error):
+    while level < st.max_level and surface > 0 and not done(levels):
         runner.check()
         fine = np.empty((2 * n, 2 * n, 2 * n), dtype=np.uint8)
-        K.refine_grid(grid, fine)
+        refine_grid(grid, fine)
         grid, n, h = fine, 2 * n, h / 2.0
         level += 1
         if level <= HIT_LEVEL:
-            K.pool_hits(hits, 2 ** (HIT_LEVEL - level), grid)
+            pool_hits(hits, 2 ** (HIT_LEVEL - level), grid)
         else:
             poses, _ = prob.sweep(runner, grid, h, prob.span(level), keep="none")
-        surface, inner_new = K.classify(grid)
+        surface, inner_new = classify(grid)
         inner_cm3 += inner_new * h ** 3
         levels.append(Level(n, h, inner_cm3, surface * h ** 3,
-                            inner_cm3 + surface * h ** 3 / 2, poses))
-    converged = surface == 0 or _stop(levels, st.rel_error)
-    weights = np.where(grid == K.INNER, 1.0, np.where(grid == K.SURFACE, 0.5, 0.0))
+                            inner_cm3 + share * surface * h ** 3, poses))
+    converged = surface == 0 or done(levels)
+    weights = np.where(grid == INNER, 1.0, np.where(grid == SURFACE, share, 0.0))
     display = min(level, DISPLAY_LEVEL)
     f = 2 ** (level - display)
     m = n // f
@@ -378,7 +397,7 @@ def _forward(prob: _Problem, runner: _Runner) -> VolumeResult:
                      "is for models whose shoulder does not move")
     last = levels[-1]
     return VolumeResult(levels, Occupancy(frac, prob.origin, h * f), points, last.volume_cm3,
-                        last.surface_cm3 / 2, converged, "paper", notes)
+                        share * last.surface_cm3, converged, "paper", notes)
 
 
 def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
@@ -394,7 +413,7 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
 
     st, P, origin = prob.settings, prob.P, prob.origin
     n, h = prob.n0, prob.h0
-    grid = np.full((n, n, n), K.CANDIDATE, dtype=np.uint8)
+    grid = np.full((n, n, n), CANDIDATE, dtype=np.uint8)
     poses, points = prob.sweep(runner, grid, h, (0.0, 0.04))
     inner, cells, masks, work = C.first_level(runner, P, origin, h, n, grid, (0.04, 0.1))
     inner_by_level = [inner]

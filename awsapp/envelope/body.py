@@ -1,8 +1,8 @@
 """The body and the shoulder complex as meshes, exactly as the engine models them.
 
 The body (trunk elliptic cylinder, neck cylinder, head sphere) comes from BodySettings in
-fractions of the height, like the engine's collision test (awsapp.engine.kernels). The
-shoulder complex is drawn with the engine's own kinematics (kernels.pose), so a drawn pose is
+fractions of the height, like the engine's collision test (awsapp.engine.collision). The
+shoulder complex is drawn with the engine's own kinematics (forward.pose), so a drawn pose is
 one the engine evaluates: sternum -> shoulder (girdle), shoulder -> elbow (humerus),
 elbow -> wrist (forearm).
 """
@@ -14,9 +14,9 @@ import math
 import numpy as np
 import pyvista as pv
 
-from awsapp.engine import kernels as K
+from awsapp.engine.forward import pose, pose_elevation
 from awsapp.engine.inputs import ArmInputs
-from awsapp.engine.limits import elevation_range, humeral_elevation, protraction_range
+from awsapp.engine.limits import flexion_limits, girdle_ranges, rotation_limits
 from awsapp.engine.settings import BodySettings, Settings
 from awsapp.engine.volume import parameter_vector
 
@@ -56,26 +56,17 @@ def pose_u(inputs: ArmInputs, settings: Settings, angles: dict | None = None) ->
     """
     ang = {**REFERENCE_POSE, **(angles or {})}
     lim = inputs.limits
+    P = parameter_vector(inputs, settings)
     a = _clamp(ang["A"], lim.Am, lim.AM)
-    if settings.model == "no-girdle":
-        f_lo, f_hi = lim.Fm, lim.FM
-    else:
-        f_lo, f_hi = lim.Fm + a / 3.0, lim.FM - a / 6.0
+    f_lo, f_hi = flexion_limits(P, a)
     f = _clamp(ang["F"], f_lo, f_hi)
-    if settings.model == "no-girdle":
-        r_lo, r_hi = lim.Rm, lim.RM
-    else:
-        r_lo = lim.Rm + 7 * a / 9 - f / 9 + 2 * a * f / 810
-        r_hi = lim.RM + 4 * a / 9 - 5 * f / 9 + 5 * a * f / 810
-    if settings.model == "shoulder-complex":
-        phi = humeral_elevation(a, f)
-        de_range, rp_range = elevation_range(phi), protraction_range(phi)
-    else:
-        de_range, rp_range = (-14.0, 30.0), (-26.0, 30.0)
-    u = [_unit(a, lim.Am, lim.AM), _unit(f, f_lo, f_hi), _unit(ang["R"], r_lo, r_hi),
+    r_lo, r_hi = rotation_limits(P, a, f)
+    r = _clamp(ang["R"], r_lo, r_hi)
+    de_lo, de_hi, rp_lo, rp_hi, _ = girdle_ranges(P, pose_elevation(P, a, f, r))
+    u = [_unit(a, lim.Am, lim.AM), _unit(f, f_lo, f_hi), _unit(r, r_lo, r_hi),
          _unit(ang["EF"], lim.EFm, lim.EFM),
-         0.5 if ang["de"] is None else _unit(ang["de"], *de_range),
-         0.5 if ang["rp"] is None else _unit(ang["rp"], *rp_range)]
+         0.5 if ang["de"] is None else _unit(ang["de"], de_lo, de_hi),
+         0.5 if ang["rp"] is None else _unit(ang["rp"], rp_lo, rp_hi)]
     return np.array(u, dtype=np.float64)
 
 
@@ -95,7 +86,7 @@ def joint_positions(inputs: ArmInputs, settings: Settings, u) -> tuple[np.ndarra
     uu[:len(u)] = u
     if len(u) < 6:
         uu[len(u):] = 0.5
-    status = int(K.pose(parameter_vector(inputs, settings), uu, out))
+    status = int(pose(parameter_vector(inputs, settings), uu, out))
     joints = np.vstack([np.zeros(3), out.reshape(3, 3)])
     if inputs.side == "right":
         joints[:, 0] *= -1

@@ -1,0 +1,284 @@
+"""Inverse kinematics: is a wrist point reachable? (models without a girdle)
+
+The distance r from the shoulder to the wrist fixes the elbow angle:
+|rH + REF rF|^2 = dH^2 + dF^2 - 2 dH dF sin E. The remaining one-parameter family of poses
+(the fibre) is walked along the rotation angle R: for each R, the flexion F has two
+closed-form solutions and the abduction A one, so no Euler decomposition (and no gimbal
+lock) is involved. x is reachable iff some R gives angles within the coupled limits and
+segments clear of the body. The margin g(R) (cm, >= 0 inside) is maximised over R by a
+scan over the whole rotation range and golden-section search near the best samples.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .collision import body_clearance
+from .forward import arm_vectors
+from .limits import flexion_limits, rotation_limits
+from .params import (
+    DEG,
+    ORDER_RR_RA_RF,
+    P_AM,
+    P_AMAX,
+    P_BODY,
+    P_DF,
+    P_DH,
+    P_DSG,
+    P_EM,
+    P_EMAX,
+    P_ORDER,
+    P_RSCAN_HI,
+    P_RSCAN_LO,
+)
+
+SCAN_STEP_DEG = 5.0
+SCAN_PSI = 36
+GOLDEN_STEPS = 18
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _wrap_slack(v, lo, hi):
+    best = -1e9
+    for k in (-360.0, 0.0, 360.0):
+        s = min(v + k - lo, hi - v - k)
+        if s > best:
+            best = s
+    return best
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _angle_slack(P, a, f, r, e):
+    """Smallest distance (degrees) of a pose to its joint limits; negative outside."""
+    sa = _wrap_slack(a, P[P_AM], P[P_AMAX])
+    f_lo, f_hi = flexion_limits(P, a)  # the ranges at the pose's own A and F
+    r_lo, r_hi = rotation_limits(P, a, f)
+    sf = _wrap_slack(f, f_lo, f_hi)
+    sr = _wrap_slack(r, r_lo, r_hi)
+    se = min(e - P[P_EM], P[P_EMAX] - e)
+    return min(min(sa, sf), min(sr, se))
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _norm180(a):
+    while a > 180.0:
+        a -= 360.0
+    while a <= -180.0:
+        a += 360.0
+    return a
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e):
+    """Best limit slack over the two Euler decompositions of the humeral frame Q."""
+    best = -1e9
+    if P[P_ORDER] == ORDER_RR_RA_RF:  # Q = Rz(R) Ry(A) Rx(F)
+        a1 = -math.asin(min(1.0, max(-1.0, q20))) / DEG
+        for sign in (1.0, -1.0):
+            a = a1 if sign > 0 else 180.0 - a1
+            if a > 180.0:
+                a -= 360.0
+            f = math.atan2(sign * q21, sign * q22) / DEG
+            r = math.atan2(sign * q10, sign * q00) / DEG
+            s = _angle_slack(P, a, f, r, e)
+            if s > best:
+                best = s
+    else:  # Q = Ry(A) Rx(F) Rz(R)
+        f1 = -math.asin(min(1.0, max(-1.0, q12))) / DEG
+        for sign in (1.0, -1.0):
+            f = f1 if sign > 0 else 180.0 - f1
+            if f > 180.0:
+                f -= 360.0
+            a = math.atan2(sign * q02, sign * q22) / DEG
+            r = math.atan2(sign * q10, sign * q11) / DEG
+            s = _angle_slack(P, a, f, r, e)
+            if s > best:
+                best = s
+    return best
+
+
+
+@njit(nogil=True, cache=True)
+def _margin_r(P, x, y, z, sin_e, r):
+    """g(R): margin in cm of the best pose with rotation angle r (degrees)."""
+    dh, df = P[P_DH], P[P_DF]
+    sx = -P[P_DSG]
+    dx, dy, dz = x - sx, y, z
+    cr, sr = math.cos(r * DEG), math.sin(r * DEG)
+    if P[P_ORDER] == ORDER_RR_RA_RF:  # Ry(A) Rx(F) v0 = Rz(-R) d
+        tx, ty, tz = cr * dx + sr * dy, -sr * dx + cr * dy, dz
+    else:  # Ry(A) Rx(F) (Rz(R) v0) = d
+        tx, ty, tz = dx, dy, dz
+    e1 = math.asin(sin_e) / DEG
+    best = -1e9
+    for branch in range(2):
+        e = e1 if branch == 0 else -180.0 - e1
+        if branch == 1 and P[P_EM] >= -90.0:
+            break
+        ce = math.cos(e * DEG)
+        v0y, v0z = df * ce, -dh + df * sin_e
+        if P[P_ORDER] == ORDER_RR_RA_RF:
+            vx, vy, vz = 0.0, v0y, v0z
+        else:
+            vx, vy, vz = -sr * v0y, cr * v0y, v0z
+        rho = math.sqrt(vy * vy + vz * vz)
+        if rho < 1e-12 or abs(ty) > rho:
+            gap = -(abs(ty) - rho) / (DEG * df)  # in degree-like units, < 0
+            if gap > best:
+                best = gap
+            continue
+        phi0 = math.atan2(vz, vy)
+        base = math.acos(min(1.0, max(-1.0, ty / rho)))
+        for sign in (1.0, -1.0):
+            f = _norm180((sign * base - phi0) / DEG)
+            cf, sf = math.cos(f * DEG), math.sin(f * DEG)
+            wx, wz = vx, sf * vy + cf * vz
+            a = _norm180((math.atan2(tx, tz) - math.atan2(wx, wz)) / DEG)
+            s = _angle_slack(P, a, f, r, e)
+            if P[P_BODY] != 0.0 and s > -1e8:
+                hx, hy, hz, _, _, _ = arm_vectors(P, a, f, r, e)
+                ex, ey, ez = sx + hx, hy, hz
+                clear = min(body_clearance(P, sx, 0.0, 0.0, ex, ey, ez),
+                            body_clearance(P, ex, ey, ez, x, y, z))
+                s = min(s, clear / (DEG * df))
+            if s > best:
+                best = s
+    return best * DEG * df
+
+
+@njit(nogil=True, cache=True)
+def _margin_psi(P, x, y, z, geo, psi):
+    """g(psi): margin in cm of the pose with the elbow at angle psi on its circle."""
+    cosal, sinal, dx, dy, dz = geo[0], geo[1], geo[2], geo[3], geo[4]
+    px, py, pz, qx, qy, qz = geo[5], geo[6], geo[7], geo[8], geo[9], geo[10]
+    dh, df = P[P_DH], P[P_DF]
+    sx = -P[P_DSG]
+    cp, sp = math.cos(psi), math.sin(psi)
+    ux = cosal * dx + sinal * (cp * px + sp * qx)
+    uy = cosal * dy + sinal * (cp * py + sp * qy)
+    uz = cosal * dz + sinal * (cp * pz + sp * qz)
+    ex, ey, ez = sx + dh * ux, dh * uy, dh * uz
+    wx, wy, wz = (x - ex) / df, (y - ey) / df, (z - ez) / df
+    sin_e = -(ux * wx + uy * wy + uz * wz)
+    sin_e = min(1.0, max(-1.0, sin_e))
+    e1 = math.asin(sin_e) / DEG
+    best = -1e9
+    for branch in range(2):
+        e = e1 if branch == 0 else -180.0 - e1
+        if branch == 1 and P[P_EM] >= -90.0:
+            break
+        ce = math.cos(e * DEG)
+        if abs(ce) < 1e-9:
+            ce = 1e-9
+        # humeral frame columns: Q ez = -u, Q ey = (w + sinE u) / cosE, Q ex = ey x ez
+        yx, yy, yz = (wx + sin_e * ux) / ce, (wy + sin_e * uy) / ce, (wz + sin_e * uz) / ce
+        zx, zy, zz = -ux, -uy, -uz
+        xx, xy, xz = yy * zz - yz * zy, yz * zx - yx * zz, yx * zy - yy * zx
+        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e)
+        if s > best:
+            best = s
+    g = best * DEG * df
+    if P[P_BODY] != 0.0 and g > -1e8:
+        g = min(g, body_clearance(P, sx, 0.0, 0.0, ex, ey, ez))
+        g = min(g, body_clearance(P, ex, ey, ez, x, y, z))
+    return g
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _g(P, x, y, z, geo, kind, t):
+    if kind == 0:
+        return _margin_psi(P, x, y, z, geo, t)
+    return _margin_r(P, x, y, z, geo[11], t)
+
+
+@njit(nogil=True, cache=True)
+def reach_margin(P, x, y, z):
+    """Largest margin (cm) over all poses putting the wrist at (x, y, z); >= 0: reachable.
+
+    The fibre is searched along two parameters: the elbow's angle psi on its circle (even
+    steps along the fibre, but the Euler split of A and R turns fast near gimbal lock) and
+    the rotation angle R (no lock, but poor where the fibre keeps R nearly constant). Each
+    is good where the other is weak: both are scanned, then the best samples of each are
+    refined by golden-section search.
+    """
+    dh, df = P[P_DH], P[P_DF]
+    dx, dy, dz = x + P[P_DSG], y, z
+    r = math.sqrt(dx * dx + dy * dy + dz * dz)
+    if r >= dh + df:
+        return dh + df - r
+    if r <= abs(dh - df):
+        return r - abs(dh - df)
+    geo = np.empty(12)
+    dx, dy, dz = dx / r, dy / r, dz / r
+    cosal = (dh * dh + r * r - df * df) / (2.0 * dh * r)
+    # p, q: an orthonormal basis of the plane normal to d
+    ax, ay, az = 0.0, 1.0, 0.0
+    if abs(dy) > 0.9:
+        ax, ay, az = 1.0, 0.0, 0.0
+    px, py, pz = ay * dz - az * dy, az * dx - ax * dz, ax * dy - ay * dx
+    pn = math.sqrt(px * px + py * py + pz * pz)
+    px, py, pz = px / pn, py / pn, pz / pn
+    geo[0], geo[1] = cosal, math.sqrt(max(0.0, 1.0 - cosal * cosal))
+    geo[2], geo[3], geo[4] = dx, dy, dz
+    geo[5], geo[6], geo[7] = px, py, pz
+    geo[8], geo[9], geo[10] = dy * pz - dz * py, dz * px - dx * pz, dx * py - dy * px
+    geo[11] = (dh * dh + df * df - r * r) / (2.0 * dh * df)
+    starts = np.empty(4)
+    steps = np.empty(4)
+    kinds = np.empty(4, dtype=np.int64)
+    values = np.full(4, -1e18)
+    for kind in range(2):
+        if kind == 0:
+            lo, count = 0.0, SCAN_PSI
+            step = 2.0 * math.pi / count
+        else:
+            lo = P[P_RSCAN_LO]
+            count = max(2, int(math.ceil((P[P_RSCAN_HI] - lo) / SCAN_STEP_DEG)))
+            step = (P[P_RSCAN_HI] - lo) / count
+        for i in range(count + 1):
+            t = lo + i * step
+            g = _g(P, x, y, z, geo, kind, t)
+            if g >= 0.0:
+                return g
+            j = 2 * kind  # keep the best two samples of each parameter
+            if g > values[j]:
+                values[j + 1], starts[j + 1] = values[j], starts[j]
+                values[j], starts[j] = g, t
+            elif g > values[j + 1]:
+                values[j + 1], starts[j + 1] = g, t
+            kinds[j], kinds[j + 1] = kind, kind
+            steps[j], steps[j + 1] = step, step
+    best = values.max()
+    invphi = 0.6180339887498949
+    for k in range(4):
+        if values[k] < -1e17:
+            continue
+        kind = kinds[k]
+        lo, hi = starts[k] - steps[k], starts[k] + steps[k]
+        c = hi - invphi * (hi - lo)
+        d = lo + invphi * (hi - lo)
+        gc = _g(P, x, y, z, geo, kind, c)
+        gd = _g(P, x, y, z, geo, kind, d)
+        for _ in range(GOLDEN_STEPS):
+            if max(gc, gd) >= 0.0:
+                return max(gc, gd)
+            if gc > gd:
+                hi, d, gd = d, c, gc
+                c = hi - invphi * (hi - lo)
+                gc = _g(P, x, y, z, geo, kind, c)
+            else:
+                lo, c, gc = c, d, gd
+                d = lo + invphi * (hi - lo)
+                gd = _g(P, x, y, z, geo, kind, d)
+        best = max(best, max(gc, gd))
+    return best
+
+
+@njit(nogil=True, cache=True)
+def reachable_points(P, pts, out):
+    """out[i] = 1 where pts[i] (cm, left arm) is reachable, else 0."""
+    for i in range(pts.shape[0]):
+        out[i] = 1 if reach_margin(P, pts[i, 0], pts[i, 1], pts[i, 2]) >= 0.0 else 0
