@@ -15,7 +15,15 @@ import pytest
 
 from awsapp.engine.inputs import ANGLE_FIELDS, SEGMENT_FIELDS, InputError, parse_sheet
 from awsapp.engine.normative import NORMATIVE_SOURCES
-from awsapp.engine.settings import GIRDLE_MODES, METHODS, MODELS, BodySettings, Settings
+from awsapp.engine.settings import (
+    COUNTINGS,
+    GIRDLE_MODES,
+    METHODS,
+    MODELS,
+    STOP_RULES,
+    BodySettings,
+    Settings,
+)
 from awsapp.engine.targets import TARGETS
 from awsapp.engine.training import LABELS
 from awsapp.report import formatting as fmt
@@ -63,7 +71,8 @@ def test_every_engine_id_has_a_name():
         assert set(s["limit_names"]) == set(s["limit_names_more"]) == set(LABELS), lang
         assert set(s["setting_names"]) == settings, lang
         assert set(s["body_names"]) == {f.name for f in fields(BodySettings)}, lang
-        assert set(s["setting_values"]) == set(MODELS + GIRDLE_MODES + METHODS), lang
+        assert set(s["setting_values"]) == set(MODELS + GIRDLE_MODES + COUNTINGS +
+                                                STOP_RULES + METHODS), lang
         assert set(s["input_messages"]) | set(s["input_labels"]) == marked, lang
         assert set(s["field_names"]) >= set(ANGLE_FIELDS) | set(SEGMENT_FIELDS), lang
 

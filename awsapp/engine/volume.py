@@ -4,13 +4,15 @@ The wrist points lie in a cube of edge L = 2(dH + dF) centred in the shoulder jo
 into n^3 cubes with L/n > (dH + dF) tan 5° (eq. 13). Cubes holding no wrist point are
 dropped; surface cubes (an empty face neighbour) are split into eight, and each level gives
 V = V_I + V_S / 2 (eq. 14) until the relative change falls below ν (eq. 15). The result is
-reported as V ± V_S / 2.
+reported as V ± V_S / 2. The 2007 reading (every cube holding a point, stop at V_S/V < ν)
+is the other counting and stop rule (settings.COUNTINGS, STOP_RULES).
 
 Method "paper" keeps the papers' fixed 5° sweep at every level (`_forward`). Method
 "adaptive" replaces the sweep by an exact reachability test at cube corners and measures
 the volume by stratified Monte Carlo (`_continuum`, continuum.py), so V converges to the
 volume of the model's continuous workspace. The test needs a shoulder that does not move,
-so models with a girdle use the papers' sweep (with the girdle angles swept too).
+so models with a girdle use the papers' sweep, the girdle in its positions (settings
+GIRDLE_MODES) for each humeral orientation.
 """
 
 from __future__ import annotations

@@ -210,7 +210,8 @@ EN = {
     # the settings in the footer (awsapp.engine.settings): names, and values that are words
     "setting_pair": "{name} {value}",
     "setting_names": {"model": "model", "rotation_order": "rotation_order",
-                      "girdle": "girdle", "method": "method",
+                      "girdle": "girdle", "counting": "counting", "stop_rule": "stop_rule",
+                      "method": "method",
                       "resolution_deg": "resolution_deg", "rel_error": "rel_error",
                       "max_level": "max_level"},
     "body_names": {"enabled": "body.enabled", "trunk_width": "body.trunk_width",
@@ -221,7 +222,9 @@ EN = {
                    "head_center_y": "body.head_center_y"},
     "setting_values": {"simplified": "simplified", "shoulder-complex": "shoulder-complex",
                        "no-girdle": "no-girdle", "constant-girdle": "constant-girdle",
-                       "sweep": "sweep", "extremes": "extremes", "mean": "mean",
+                       "sweep": "sweep", "extremes": "extremes", "middle": "middle",
+                       "half-surface": "half-surface", "every-cube": "every-cube",
+                       "change": "change", "surface-share": "surface-share",
                        "adaptive": "adaptive", "paper": "paper"},
 }
 
@@ -426,7 +429,8 @@ SL = {
     "footer_settings": "Nastavitve modela",
     "setting_pair": "{name}: {value}",
     "setting_names": {"model": "model", "rotation_order": "vrstni red rotacij",
-                      "girdle": "ramenski obroč", "method": "metoda",
+                      "girdle": "ramenski obroč", "counting": "štetje kock",
+                      "stop_rule": "pogoj ustavitve", "method": "metoda",
                       "resolution_deg": "ločljivost (°)", "rel_error": "rel. napaka",
                       "max_level": "največja raven delitve"},
     "body_names": {"enabled": "telo upoštevano", "trunk_width": "širina trupa/H",
@@ -439,7 +443,10 @@ SL = {
                        "no-girdle": "brez ramenskega obroča",
                        "constant-girdle": "s stalnim ramenskim obročem",
                        "sweep": "celoten razpon", "extremes": "skrajni legi",
-                       "mean": "sredina razpona", "adaptive": "prilagodljiva",
+                       "middle": "sredina razpona",
+                       "half-surface": "notranje in pol površinskih",
+                       "every-cube": "vse kocke s točko", "change": "sprememba",
+                       "surface-share": "delež površine", "adaptive": "prilagodljiva",
                        "paper": "iz članka"},
 }
 
