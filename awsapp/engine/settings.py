@@ -53,10 +53,13 @@ MODEL_DEFAULTS = {
     "constant-girdle": {"rotation_order": "RA*RF*RR", "girdle": "sweep",
                         "counting": "half-surface", "stop_rule": "change"},
 }
-"""Each model's conventions where the settings leave them open (None). The simplified model
-keeps those that reproduce the 2004 paper; the shoulder complex and the two baselines it was
-compared with take those that reproduce the 2007 paper (README, "Reproducing the 2007
-paper")."""
+"""Each model's conventions where the settings leave them open (None), chosen by evidence
+(README, "Reproducing the 2004 paper", "Reproducing the 2007 paper"): the simplified model
+keeps those that reproduce the 2004 table; the shoulder complex takes the 2004 order, with
+which its middle girdle comes within about 10 % of the 2007 table (RA RF RR: 17-25 % low),
+and the 2004 counting, which reproduces that table better than the 2007 text's. The
+baselines keep the fixed-shoulder order RA RF RR, with which no girdle < shoulder complex <
+constant girdle holds as in the 2007 discussion."""
 
 METHODS = ("adaptive", "paper")
 """paper: the papers' procedure, fixed 5° sampling and cube refinement only.
@@ -95,7 +98,11 @@ class BodySettings:
 
 @dataclass(frozen=True)
 class Settings:
-    """Everything that changes the computed workspace apart from the patient's measurements."""
+    """Everything that changes the computed workspace apart from the patient's measurements.
+
+    Conventions left as None take the model's default at construction, so a Settings
+    always names what runs (to_dict, the cache key, reports).
+    """
 
     model: str = "simplified"
     rotation_order: str | None = None  # None: the model's default (MODEL_DEFAULTS)

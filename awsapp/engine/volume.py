@@ -148,10 +148,13 @@ class Domain:
 
 
 CORNERS = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+"""Girdle positions as shares of the (elevation, protraction) ranges: the four ends."""
 MIDDLE = np.full((1, 2), 0.5)
+"""The one girdle position of girdle "middle" (and the fixed shoulder without a girdle)."""
 
 
 def pose_domain(inputs: ArmInputs, settings: Settings) -> Domain:
+    """The ranges' widths (to size the sweep's chunks) and the girdle's reach (the cube)."""
     lim = inputs.limits
     P = parameter_vector(inputs, settings)
     wf, wr, _, _ = limit_extent(P, lim.Am, lim.AM, 181)
