@@ -320,3 +320,51 @@ def test_the_print_preview_appears_within_5_s_when_the_window_has_its_results(
             page.close()
     finally:
         close_window(w)
+
+
+# --- the model of the sheet (issue 13) ----------------------------------------------------
+def test_the_shoulder_complex_applies_to_every_row_and_is_kept(qtbot, db):
+    from PySide6.QtWidgets import QComboBox
+
+    from awsapp.engine.settings import Settings
+    from awsapp.engine.workspace import compute
+
+    stored = demo_patient()
+    db.save_patient(stored)
+    w = make_window(qtbot, db.load_patient(stored.id), db=db)
+    try:
+        qtbot.waitUntil(lambda: len(w.results.current_keys()) == 4, timeout=4 * WAIT_MS)
+        combo = w.findChild(QComboBox, "model")
+        combo.setFocus()
+        qtbot.keyClick(combo, Qt.Key.Key_Down)  # Simplified, 2004 -> Shoulder complex, 2007
+        assert w.arm.model_value() == "shoulder-complex"
+        qtbot.waitUntil(lambda: len(w.results.current_keys()) == 4 and
+                        all(w.results.outcome(k).settings.model == "shoulder-complex"
+                            for k in ("V1", "V2", "V3", "Vh")), timeout=8 * WAIT_MS)
+        expected = compute(stored.visit_inputs(stored.visits[0]),
+                           Settings(model="shoulder-complex"), cache=None)
+        row = w.table.visits[0]
+        assert row.result.text() == expected.sheet_text("V1")
+        assert "shoulder-complex model" in row.result.toolTip()
+        assert "rotation R = RR RA RF" in row.result.toolTip()
+        qtbot.waitUntil(lambda: w.results.outcome("Vn") is not None and
+                        w.results.outcome("Vn").settings.model == "shoulder-complex",
+                        timeout=8 * WAIT_MS)
+        w.autosave()
+    finally:
+        close_window(w)
+    assert db.load_patient(stored.id).model == "shoulder-complex"
+    w = make_window(qtbot, db.load_patient(stored.id), db=db)
+    try:
+        assert w.arm.model_value() == "shoulder-complex"
+        assert w.results.settings.model == "shoulder-complex"
+    finally:
+        close_window(w)
+
+
+def test_file_new_starts_with_the_model_the_2007_paper_recommends(qtbot, window):
+    from awsapp.records.patient import NEW_PATIENT_MODEL
+
+    qtbot.keyClick(window, Qt.Key.Key_N, Qt.KeyboardModifier.ControlModifier)
+    assert window.arm.model_value() == NEW_PATIENT_MODEL == "shoulder-complex"
+    assert window.results.settings.model == "shoulder-complex"

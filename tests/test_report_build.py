@@ -119,3 +119,18 @@ def test_failed_report_keeps_the_old_file_and_no_temporaries(demo_report, tmp_pa
         build_report(demo_report["patient"], target, page_size="A3")
     assert target.read_bytes() == b"old"
     assert not [p for p in demo_report["base"].iterdir() if p.name.startswith(".report-")]
+
+
+def test_a_shoulder_complex_patients_report_names_its_model(demo_report, tmp_path):
+    """A patient kept with the 2007 model is reported with it, without --settings: the
+    notes name the model and its paper, the footer every convention that ran."""
+    patient = demo_report["patient"]
+    patient = type(patient)(**{**vars(patient), "model": "shoulder-complex", "id": None})
+    path = build_report(patient, tmp_path / "sc.pdf", training=False)
+    text = " ".join(pdf_text(path).split())
+    assert "the shoulder complex of Klopčar, Tomšič & Lenarčič, J. Biomech. 2007" in text
+    for convention in ("model shoulder-complex", "rotation_order RR*RA*RF", "girdle middle",
+                       "counting half-surface"):
+        assert convention in text
+    simplified = " ".join(demo_report["text"].split())
+    assert "the simplified model of Klopčar & Lenarčič, Informatica 2004" in simplified

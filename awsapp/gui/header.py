@@ -117,6 +117,14 @@ class ArmLine(QWidget):
             "external rotation 90°, internal rotation 70°, elbow 150°/0° (American Academy "
             "of Orthopaedic Surgeons, after Norkin & White; adduction as in the papers' "
             "healthy rows)"))
+        self.model = QComboBox(objectName="model")
+        self.model.addItem(self.tr("Simplified, 2004"), "simplified")
+        self.model.addItem(self.tr("Shoulder complex, 2007"), "shoulder-complex")
+        self.model.setToolTip(self.tr(
+            "The model every row and the reference arm are computed with: the simplified "
+            "model (one spherical shoulder joint; Klopčar & Lenarčič, Informatica 2004) or "
+            "the shoulder complex (the shoulder girdle follows the arm's elevation; Klopčar, "
+            "Tomšič & Lenarčič, J. Biomech. 2007)"))
         self.precise = QCheckBox(self.tr("Precise (ν = 1 %)"), objectName="precise")
         self.precise.setToolTip(self.tr("Compute to 1 % instead of the paper's 10 % (slower)"))
         lay.addWidget(self.side)
@@ -125,6 +133,9 @@ class ArmLine(QWidget):
         lay.addWidget(self.height)
         lay.addWidget(QLabel("cm"))
         lay.addWidget(self.height_error)
+        lay.addSpacing(12)
+        lay.addWidget(QLabel(self.tr("Model:")))
+        lay.addWidget(self.model)
         lay.addStretch(1)
         lay.addWidget(QLabel(self.tr("% of:")))
         lay.addWidget(self.reference)
@@ -136,16 +147,21 @@ class ArmLine(QWidget):
         self.height.textEdited.connect(lambda *_: self.changed.emit())
         self.height.editingFinished.connect(self.field_done)
         self.precise.toggled.connect(lambda *_: self.changed.emit())
+        self.model.currentIndexChanged.connect(lambda *_: self.changed.emit())
+        self.model.activated.connect(lambda *_: self.field_done.emit())
         self.reference.currentIndexChanged.connect(
             lambda *_: self.reference_changed.emit(self.reference_value()))
         self.reference.activated.connect(lambda *_: self.field_done.emit())
 
     def focus_chain(self) -> list[QWidget]:
         """side and H (the sheet's line), then what % is of and the precise option."""
-        return [self.side, self.height, self.reference, self.precise]
+        return [self.side, self.height, self.model, self.reference, self.precise]
 
     def side_value(self) -> str:
         return self.side.currentData()
+
+    def model_value(self) -> str:
+        return self.model.currentData()
 
     def reference_value(self) -> str:
         return self.reference.currentData()
@@ -168,6 +184,7 @@ class ArmLine(QWidget):
         try:
             self.side.setCurrentIndex(max(0, self.side.findData(patient.side)))
             self.reference.setCurrentIndex(max(0, self.reference.findData(patient.reference)))
+            self.model.setCurrentIndex(max(0, self.model.findData(patient.model)))
             self.height.set_value(patient.height_cm)
             self.height.set_error(None)
             self.height_error.setText("")

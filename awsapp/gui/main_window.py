@@ -50,7 +50,7 @@ from awsapp.records import aws_file
 from awsapp.records.aws_file import PatientDataError
 from awsapp.records.database import Database, DatabaseError
 from awsapp.records.demo import DEMO_UUID, demo_patient
-from awsapp.records.patient import Patient
+from awsapp.records.patient import NEW_PATIENT_MODEL, Patient
 
 from . import i18n
 from .comparison import ComparisonBox
@@ -398,7 +398,7 @@ class MainWindow(QMainWindow):
         self.arm.precise.blockSignals(True)
         self.arm.precise.setChecked(False)
         self.arm.precise.blockSignals(False)
-        self.results.settings = Settings()
+        self.results.settings = self._sheet_settings()
         self.table.set_row_count(len(patient.visits))
         for i, row in enumerate(self.table.visits):
             row.load(patient.visits[i] if i < len(patient.visits) else None)
@@ -472,6 +472,7 @@ class MainWindow(QMainWindow):
         self.header.apply_to(p)
         p.side = self.arm.side_value()
         p.reference = self.arm.reference_value()
+        p.model = self.arm.model_value()
         p.height_cm = self.arm.height_number()
         visits = [row.to_visit(self.results.numbers(row.key)) for row in self.table.visits]
         p.visits = [v for v in visits if v is not None]
@@ -480,7 +481,7 @@ class MainWindow(QMainWindow):
 
     def new_patient(self) -> None:
         self.autosave()
-        self.load_patient(Patient())
+        self.load_patient(Patient(model=NEW_PATIENT_MODEL))
         self.header.name.setFocus()
 
     def open_patient(self) -> None:
@@ -645,9 +646,14 @@ class MainWindow(QMainWindow):
         self.table.scroll_to_end()
         row.focus_chain()[0].setFocus()
 
-    def _arm_changed(self) -> None:
+    def _sheet_settings(self) -> Settings:
+        """The settings every row is computed with: the patient's model, and ν = 1 % when
+        "Precise" is ticked (the paper's 10 % otherwise)."""
         settings = PRECISE_SETTINGS if self.arm.precise.isChecked() else Settings()
-        self.results.settings = settings
+        return settings.with_changes(model=self.arm.model_value())
+
+    def _arm_changed(self) -> None:
+        self.results.settings = self._sheet_settings()
         self.table.set_healthy_side(side_text(self.arm.side_value()).lower())
         self.results.refresh_all()
 
@@ -816,6 +822,7 @@ class MainWindow(QMainWindow):
         self._show_demo_hint()
         self.table.set_row_count(rows)
         self._restore_form(state)
+        self.results.settings = self._sheet_settings()
         self.results.reference = self.arm.reference_value()
         self.table.set_reference(self.results.reference_key())
         self._start_rows()

@@ -298,17 +298,27 @@ class RowResults(QObject):
 
     def _show_current(self, row: RomRow, outcome: RowOutcome) -> None:
         res = outcome.result
-        row.result.show_current(
-            localized(res.sheet_text(row.key)),
-            (self.tr("{method} method, {model} model, converged; computed in {seconds} s")
-             if res.converged else
-             self.tr("{method} method, {model} model, not converged; computed in {seconds} s"))
-            .format(method=self.tr(METHOD_TEXT.get(res.method, res.method)),
-                    model=self.tr(MODEL_TEXT.get(res.settings.model, res.settings.model)),
-                    seconds=number(res.elapsed_s, ".2f")))
+        row.result.show_current(localized(res.sheet_text(row.key)), self.result_tip(res))
         self._current.add(row.key)
         self._update_percents()
         self.changed.emit(row.key)
+
+    def result_tip(self, res) -> str:
+        """What computed a result, so that any figure can be reproduced: method, model and
+        the model's conventions (rotation order, girdle reading, counting), and the time."""
+        st = res.settings
+        tip = (self.tr("{method} method, {model} model, converged; computed in {seconds} s")
+               if res.converged else
+               self.tr("{method} method, {model} model, not converged; computed in {seconds} s")
+               ).format(method=self.tr(METHOD_TEXT.get(res.method, res.method)),
+                        model=self.tr(MODEL_TEXT.get(st.model, st.model)),
+                        seconds=number(res.elapsed_s, ".2f"))
+        conventions = self.tr("rotation R = {order}").format(order=st.rotation_order.replace(
+            "*", " "))
+        if st.model in ("shoulder-complex", "constant-girdle"):
+            conventions += "; " + self.tr("girdle {girdle}; counting {counting}").format(
+                girdle=st.girdle, counting=st.counting)
+        return f"{tip}\n{conventions}"
 
     def _on_failed(self, key, message: str) -> None:
         row = self.table.row(key)

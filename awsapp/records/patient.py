@@ -33,6 +33,13 @@ SHEET_MODELS = ("simplified", "shoulder-complex")
 """The two published systems a patient's sheet can be computed with (awsapp.engine.settings):
 the 2004 simplified model and the 2007 shoulder-complex model."""
 
+NEW_PATIENT_MODEL = "shoulder-complex"
+"""The model File ▸ New starts a patient with. The 2007 paper, the later work of the same
+group, recommends its shoulder complex for clinical evaluation: it "considers the SG's
+kinematics, which gives a more exact ARW than the models from previous studies", and its
+cross-sections agreed with measured reach in all three planes (section 4). Stored patients
+keep the model they were computed with (`Patient.model`; older records: simplified)."""
+
 VIEW_KEY = re.compile(r"V([1-9][0-9]{0,3}|h|n)\Z")
 """A row key as the figure and the comparison name rows: V1.., Vh (healthy), Vn (normal)."""
 

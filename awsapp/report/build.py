@@ -173,7 +173,8 @@ def _sections_block(layers, width, st, s) -> list:
 
 def _volume_notes(patient: Patient, summary: Summary, s: dict) -> list[str]:
     """What the volume table's numbers mean, and why a % or a row is missing."""
-    model = s["setting_values"].get(summary.settings.model, summary.settings.model)
+    model = s["model_names"].get(summary.settings.model) or \
+        s["setting_values"].get(summary.settings.model, summary.settings.model)
     if summary.reference == NORMAL:
         notes = [s["volume_note_normal"].format(model=model)]
         if summary.normal is None:
@@ -267,9 +268,8 @@ def build_report(patient: Patient, out_path, visits: list[int] | None = None,
     through the engine's cache); training: include "which motion to train" (about nine more
     engine runs for the latest visit, cached on disk); progress: called with (fraction,
     stage) as the parts are made, e.g. for the window's status bar. Raises ValueError
-    (UnknownLanguage)
-    for an unknown language, page size or visit index; the file is replaced only when the
-    report is complete.
+    (UnknownLanguage) for an unknown language, page size or visit index; the file is
+    replaced only when the report is complete.
     """
     s = strings_for(lang)
     if page_size not in PAGE_SIZES:
@@ -279,7 +279,7 @@ def build_report(patient: Patient, out_path, visits: list[int] | None = None,
         if bad:
             raise ValueError(f"no visit {bad[0] + 1}: the patient has "
                              f"{len(patient.visits)} visit(s)")
-    settings = settings or Settings()
+    settings = settings or Settings(model=patient.model)
     progress = progress or (lambda fraction, stage: None)
     progress(0.05, "results")
     summary = summarize(patient, settings, results, visits)

@@ -16,8 +16,8 @@ from PIL import Image
 
 from .summary import Layer
 
-PRINT_DPI = 150
-"""Enough for soft translucent shapes 8 cm wide; at 300 dpi with twofold supersampling the
+PRINT_DPI = 200
+"""Enough for soft translucent shapes 8 cm wide (640 px); at 300 dpi with twofold supersampling the
 two renders took 70 % of a report's time (11 s each on a loaded laptop)."""
 PEELS = 6
 """Depth peels of a printed view: the visits and the healthy arm give up to six translucent

@@ -65,6 +65,10 @@ EN = {
     "volume_note": "The volume is the set of all wrist positions the measured ranges allow "
                    "(kinematic model, {model}); ± is a bound on the error of its numerical "
                    "estimate, not on the measurement. Deficit = healthy − visit.",
+    "model_names": {"simplified": "the simplified model of Klopčar & Lenarčič, Informatica "
+                                  "2004",
+                    "shoulder-complex": "the shoulder complex of Klopčar, Tomšič & Lenarčič, "
+                                        "J. Biomech. 2007"},
     # why a visit was not computed: the sheet's fields, and the engine's input messages and
     # labels (InputError.details of awsapp.engine.inputs), English -> this language
     "field_names": {"height_cm": "height cm", "side": "side", "mode": "mode",
@@ -286,6 +290,10 @@ SL = {
                    "izmerjeni obsegi gibljivosti (kinematični model: {model}); ± je meja "
                    "napake njene numerične ocene, ne napake meritve. Primanjkljaj = zdrava "
                    "roka − obisk.",
+    "model_names": {"simplified": "poenostavljeni model, Klopčar in Lenarčič, Informatica "
+                                  "2004",
+                    "shoulder-complex": "model ramenskega kompleksa, Klopčar, Tomšič in "
+                                        "Lenarčič, J. Biomech. 2007"},
     "col_pct_normal": "%\nnormalne\nroke",
     "normal_label": "Normalna roka (AAOS)",
     "volume_note_normal": "Prostornina je velikost množice vseh položajev zapestja, ki jih "

@@ -36,12 +36,28 @@
         <translation>Normalna roka: fleksija 180°, ekstenzija 60°, abdukcija 180°, addukcija 10°, zunanja rotacija 90°, notranja rotacija 70°, komolec 150°/0° (American Academy of Orthopaedic Surgeons, po Norkin &amp; White; addukcija kot v vrsticah zdrave roke iz člankov)</translation>
     </message>
     <message>
+        <source>Simplified, 2004</source>
+        <translation>Poenostavljen, 2004</translation>
+    </message>
+    <message>
+        <source>Shoulder complex, 2007</source>
+        <translation>Ramenski kompleks, 2007</translation>
+    </message>
+    <message>
+        <source>The model every row and the reference arm are computed with: the simplified model (one spherical shoulder joint; Klopčar &amp; Lenarčič, Informatica 2004) or the shoulder complex (the shoulder girdle follows the arm&apos;s elevation; Klopčar, Tomšič &amp; Lenarčič, J. Biomech. 2007)</source>
+        <translation>Model, s katerim se izračunajo vse vrstice in primerjalna roka: poenostavljeni model (en kroglični ramenski sklep; Klopčar in Lenarčič, Informatica 2004) ali ramenski kompleks (ramenski obroč sledi dvigu roke; Klopčar, Tomšič in Lenarčič, J. Biomech. 2007)</translation>
+    </message>
+    <message>
         <source>Precise (ν = 1 %)</source>
         <translation>Natančno (ν = 1 %)</translation>
     </message>
     <message>
         <source>Compute to 1 % instead of the paper&apos;s 10 % (slower)</source>
         <translation>Izračun na 1 % namesto 10 % iz članka (počasneje)</translation>
+    </message>
+    <message>
+        <source>Model:</source>
+        <translation>Model:</translation>
     </message>
     <message>
         <source>% of:</source>
@@ -92,6 +108,60 @@
     </message>
 </context>
 <context>
+    <name>DateEdit</name>
+    <message>
+        <source>d.m.yyyy</source>
+        <translation>d.m.llll</translation>
+    </message>
+    <message>
+        <source>Pick the date in a calendar</source>
+        <translation>Izberite datum v koledarju</translation>
+    </message>
+</context>
+<context>
+    <name>DateError</name>
+    <message>
+        <source>{date} is in the future</source>
+        <translation>{date} je v prihodnosti</translation>
+    </message>
+    <message>
+        <source>The visit date {date} is in the future</source>
+        <translation>Datum obiska {date} je v prihodnosti</translation>
+    </message>
+    <message>
+        <source>{date} is more than {years} years ago</source>
+        <translation>{date} je pred več kot {years} leti</translation>
+    </message>
+    <message>
+        <source>The visit {date} is before the birth date {birth}</source>
+        <translation>Obisk {date} je pred datumom rojstva {birth}</translation>
+    </message>
+    <message>
+        <source>&apos;{name}&apos; is not a month</source>
+        <translation>»{name}« ni mesec</translation>
+    </message>
+    <message>
+        <source>&apos;{text}&apos; can be read as {dates}: write it with dots, e.g. {example}</source>
+        <translation>»{text}« je lahko {dates}: napišite ga s pikami, npr. {example}</translation>
+    </message>
+    <message>
+        <source>The year {year} is not plausible</source>
+        <translation>Leto {year} ni verjetno</translation>
+    </message>
+    <message>
+        <source>There is no month {month}</source>
+        <translation>Meseca {month} ni</translation>
+    </message>
+    <message>
+        <source>There is no {day}.{month}.{year}: that month has {days} days</source>
+        <translation>Datuma {day}.{month}.{year} ni: ta mesec ima {days} dni</translation>
+    </message>
+    <message>
+        <source>&apos;{text}&apos; is not a date (write it like 12.3.1968)</source>
+        <translation>»{text}« ni datum (napišite ga kot 12.3.1968)</translation>
+    </message>
+</context>
+<context>
     <name>GraphicsControls</name>
     <message>
         <source>Anterior</source>
@@ -132,6 +202,14 @@
     <message>
         <source>Rows:</source>
         <translation>Vrstice:</translation>
+    </message>
+    <message>
+        <source>Follow the sheet</source>
+        <translation>Sledi listu</translation>
+    </message>
+    <message>
+        <source>Draw the first and the newest complete visit with the reference, and compare the newest with the reference, as visits are typed. Ticking a row or picking a comparison yourself turns this off; your choice is kept with the patient.</source>
+        <translation>Med vpisovanjem obiskov nariši prvi in najnovejši popolni obisk s primerjalno roko in primerjaj najnovejšega s primerjalno roko. Če sami označite vrstico ali izberete primerjavo, se to izklopi; vaša izbira se shrani s pacientom.</translation>
     </message>
     <message>
         <source>Smoothed</source>
@@ -191,6 +269,10 @@
     <message>
         <source>Name and surname</source>
         <translation>Ime in priimek</translation>
+    </message>
+    <message>
+        <source>Birth date, e.g. 12.3.1968</source>
+        <translation>Datum rojstva, npr. 12.3.1968</translation>
     </message>
     <message>
         <source>Diagnosis</source>
@@ -456,6 +538,14 @@
         <translation>Relativna površina po kvadrantih (Kurillo in sod.), za primerjavo s študijami, merjenimi s kamero</translation>
     </message>
     <message>
+        <source>This is the demo patient of the 2004 paper. File ▸ New starts a real one.</source>
+        <translation>To je predstavitveni pacient iz članka iz leta 2004. Datoteka ▸ Nov začne pravega.</translation>
+    </message>
+    <message>
+        <source>Hide this line</source>
+        <translation>Skrij to vrstico</translation>
+    </message>
+    <message>
         <source>&amp;New</source>
         <translation>&amp;Nov</translation>
     </message>
@@ -628,6 +718,10 @@ Podrobnosti: {0}</translation>
         <translation>Izdelujem poročilo …</translation>
     </message>
     <message>
+        <source>Making the report… {0} %</source>
+        <translation>Izdelujem poročilo … {0} %</translation>
+    </message>
+    <message>
         <source>exit {0}</source>
         <translation>izhodna koda {0}</translation>
     </message>
@@ -792,6 +886,16 @@ Podrobnosti: {0}</translation>
         <source>The report could not be saved: {0}</source>
         <translation>Poročila ni bilo mogoče shraniti: {0}</translation>
     </message>
+    <message>
+        <source>The report was saved as
+{0}</source>
+        <translation>Poročilo je shranjeno kot
+{0}</translation>
+    </message>
+    <message>
+        <source>Open folder</source>
+        <translation>Odpri mapo</translation>
+    </message>
 </context>
 <context>
     <name>ResultLabel</name>
@@ -803,8 +907,8 @@ Podrobnosti: {0}</translation>
 <context>
     <name>RomRow</name>
     <message>
-        <source>Date of the measurement</source>
-        <translation>Datum meritve</translation>
+        <source>Date of the measurement (today when the row&apos;s first value is typed)</source>
+        <translation>Datum meritve (današnji, ko vpišete prvo vrednost vrstice)</translation>
     </message>
 </context>
 <context>
@@ -963,6 +1067,14 @@ Podrobnosti: {0}</translation>
     <message>
         <source>{method} method, {model} model, not converged; computed in {seconds} s</source>
         <translation>metoda: {method}, model: {model}, ni konvergiralo; izračunano v {seconds} s</translation>
+    </message>
+    <message>
+        <source>rotation R = {order}</source>
+        <translation>rotacija R = {order}</translation>
+    </message>
+    <message>
+        <source>girdle {girdle}; counting {counting}</source>
+        <translation>ramenski obroč: {girdle}; štetje: {counting}</translation>
     </message>
     <message>
         <source>Computation failed: {0}</source>
