@@ -337,17 +337,46 @@ def render_png(scene: Scene, path, size: tuple[int, int] = (800, 600),
     supersample: render this many times larger and scale down, for smooth edges (the work
     grows with its square; a caller that scales down itself may pass 1).
     """
-    path = Path(path)
+    return render_pngs(scene, {view: path}, size, built, supersample)[view]
+
+
+def _render_pixels(plotter) -> np.ndarray:
+    """Render once and read the pixels (rows top to bottom, RGB). pyvista's screenshot
+    renders twice the first time (its first render, then its image filter's): with depth
+    peeling on a software renderer each render of a report picture costs about a second."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+
+    plotter.ren_win.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(plotter.ren_win)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    image = grab.GetOutput()
+    width, height, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(height, width, -1)
+    return np.ascontiguousarray(pixels[::-1, :, :3])
+
+
+def render_pngs(scene: Scene, paths: dict, size: tuple[int, int] = (800, 600),
+                built: Built | None = None, supersample: int = 2) -> dict[str, Path]:
+    """One PNG per view ({view: path}) from one off-screen window: the scene is populated
+    and the shaders compiled once for all views."""
     width, height = int(size[0]), int(size[1])
     plotter = pv.Plotter(off_screen=True,
                          window_size=[supersample * width, supersample * height])
+    out = {}
     try:
         populate(plotter, scene, built)
-        set_view(plotter, view, scene.side)
-        pixels = plotter.screenshot(None, transparent_background=False)
+        for view, path in paths.items():
+            set_view(plotter, view, scene.side)
+            image = Image.fromarray(_render_pixels(plotter))
+            if supersample != 1:
+                image = image.resize((width, height), Image.Resampling.LANCZOS)
+            out[view] = Path(path)
+            image.save(out[view], format="PNG")
     finally:
         plotter.close()
-    image = Image.fromarray(np.asarray(pixels)[..., :3]).resize((width, height),
-                                                                Image.Resampling.LANCZOS)
-    image.save(path, format="PNG")
-    return path
+    return out

@@ -103,20 +103,21 @@ class GraphicsControls(QWidget):
             "sphere (✓) where the row reaches it, a red-orange diamond (✗) where it does not. "
             "The row is the one compared under Comparison if it is drawn, else the first one "
             "drawn."))
-        add = QGridLayout()
-        add.addWidget(self.body, 0, 0)
-        add.addWidget(self.points, 0, 1)
-        add.setVerticalSpacing(2)
-        add.addWidget(self.shoulder, 1, 0)
-        add.addWidget(self.targets, 1, 1)
-        form.addRow(self.tr("Add:"), add)
         self.pose = QComboBox(objectName="pose")
         for pose in POSES:
             self.pose.addItem(self.tr(POSE_TEXT[pose]), pose)
         self.pose.setEnabled(False)
         self.pose.setToolTip(self.tr("Pose of the drawn shoulder complex (within the patient's "
                                      "ranges)"))
-        form.addRow(self.tr("Pose:"), self.pose)
+        # the pose beside its check box: at 1400 x 900 the block has no height to spare
+        add = QGridLayout()
+        add.setVerticalSpacing(2)
+        add.addWidget(self.body, 0, 0)
+        add.addWidget(self.points, 0, 1)
+        add.addWidget(self.targets, 0, 2)
+        add.addWidget(self.shoulder, 1, 0)
+        add.addWidget(self.pose, 1, 1, 1, 2)
+        form.addRow(self.tr("Add:"), add)
         self.shoulder.toggled.connect(self.pose.setEnabled)
         self.pose.currentIndexChanged.connect(lambda *_: self.changed.emit())
 
@@ -187,7 +188,7 @@ swatch of the envelope's colour, the target markers' sphere and diamond."""
 
 def legend_html(entries: list[tuple[str, str, str]]) -> str:
     """One line (wrapping when long) of coloured symbols and labels."""
-    return "&nbsp;&nbsp; ".join(
+    return " &nbsp;&nbsp; ".join(
         f'<span style="color:{colour}; font-size:large">{LEGEND_SYMBOLS[kind]}</span>&nbsp;'
         f"{html.escape(label)}" for label, colour, kind in entries)
 

@@ -122,9 +122,9 @@ class ArmLine(QWidget):
         self.model.addItem(self.tr("Shoulder complex, 2007"), "shoulder-complex")
         self.model.setToolTip(self.tr(
             "The model every row and the reference arm are computed with: the simplified "
-            "model (one spherical shoulder joint; Klopčar & Lenarčič, Informatica 2004) or "
-            "the shoulder complex (the shoulder girdle follows the arm's elevation; Klopčar, "
-            "Tomšič & Lenarčič, J. Biomech. 2007)"))
+            "model (one spherical shoulder joint; Informatica 2004) or the shoulder complex "
+            "(the shoulder girdle follows the arm's elevation; J. Biomech. 2007). The user "
+            "guide (F1) names the papers."))
         self.precise = QCheckBox(self.tr("Precise (ν = 1 %)"), objectName="precise")
         self.precise.setToolTip(self.tr("Compute to 1 % instead of the paper's 10 % (slower)"))
         lay.addWidget(self.side)

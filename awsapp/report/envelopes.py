@@ -36,7 +36,7 @@ def render_views(layers: list[Layer], folder: Path, size_pt: tuple[float, float]
     """One PNG per view, exactly the frame `size_pt` it is printed in, at PRINT_DPI. The
     legend is the report's own (shared with the cross-sections), so the scene has none."""
     from awsapp.envelope.scene import Layer as SceneLayer
-    from awsapp.envelope.scene import Scene, build, render_png
+    from awsapp.envelope.scene import Scene, build, render_pngs
 
     visits = len(layers) - (1 if healthy_first else 0)
     visit_opacity = 1 - (1 - VISITS_OPACITY) ** (1 / max(visits, 1))
@@ -49,10 +49,9 @@ def render_views(layers: list[Layer], folder: Path, size_pt: tuple[float, float]
     size_px = tuple(int(round(v / 72 * PRINT_DPI)) for v in size_pt)
     big = tuple(int(round(v * OVERSCAN)) for v in size_px)
     # the crop below scales the overscanned render down: that smooths the edges already
-    raw = {view: np.asarray(Image.open(render_png(scene, folder / f"raw-{view}.png", size=big,
-                                                  view=view, built=built, supersample=1)
-                                       ).convert("RGB"))
-           for view in views}
+    pngs = render_pngs(scene, {view: folder / f"raw-{view}.png" for view in views}, size=big,
+                       built=built, supersample=1)
+    raw = {view: np.asarray(Image.open(path).convert("RGB")) for view, path in pngs.items()}
     boxes = {view: _drawn_box(pixels) for view, pixels in raw.items()}
     scale = _crop_scale(boxes.values(), size_px, big)
     out = {}

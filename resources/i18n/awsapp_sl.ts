@@ -44,8 +44,8 @@
         <translation>Ramenski kompleks, 2007</translation>
     </message>
     <message>
-        <source>The model every row and the reference arm are computed with: the simplified model (one spherical shoulder joint; Klopčar &amp; Lenarčič, Informatica 2004) or the shoulder complex (the shoulder girdle follows the arm&apos;s elevation; Klopčar, Tomšič &amp; Lenarčič, J. Biomech. 2007)</source>
-        <translation>Model, s katerim se izračunajo vse vrstice in primerjalna roka: poenostavljeni model (en kroglični ramenski sklep; Klopčar in Lenarčič, Informatica 2004) ali ramenski kompleks (ramenski obroč sledi dvigu roke; Klopčar, Tomšič in Lenarčič, J. Biomech. 2007)</translation>
+        <source>The model every row and the reference arm are computed with: the simplified model (one spherical shoulder joint; Informatica 2004) or the shoulder complex (the shoulder girdle follows the arm&apos;s elevation; J. Biomech. 2007). The user guide (F1) names the papers.</source>
+        <translation>Model, s katerim se izračunajo vse vrstice in primerjalna roka: poenostavljeni model (en kroglični ramenski sklep; Informatica 2004) ali ramenski kompleks (ramenski obroč sledi dvigu roke; J. Biomech. 2007). Navodila (F1) navajajo članka.</translation>
     </message>
     <message>
         <source>Precise (ν = 1 %)</source>
@@ -57,7 +57,7 @@
     </message>
     <message>
         <source>Model:</source>
-        <translation>Model:</translation>
+        <translation>Model izračuna:</translation>
     </message>
     <message>
         <source>% of:</source>
@@ -254,10 +254,6 @@
     <message>
         <source>Pose of the drawn shoulder complex (within the patient&apos;s ranges)</source>
         <translation>Drža narisanega ramenskega kompleksa (v mejah pacientovih obsegov gibljivosti)</translation>
-    </message>
-    <message>
-        <source>Pose:</source>
-        <translation>Drža:</translation>
     </message>
     <message>
         <source>View:</source>
