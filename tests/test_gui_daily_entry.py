@@ -263,6 +263,12 @@ def two_busy_processes():
         proc.wait()
 
 
+def window_settled(w) -> bool:
+    """Every row computed and drawn, and the tabs' workers (training, RSA, shape) done."""
+    return len(w.results.current_keys()) == 4 and w.view.is_idle() and not any(
+        runner.is_busy() for runner in (w.train_runner, w.surface_runner, w.compare_runner))
+
+
 def until_the_window_is_free(qtbot) -> float:
     """Seconds until the event loop runs a timer posted now: what the window still had to do
     (repaints, redraws) before it could show anything new."""
@@ -277,8 +283,7 @@ def test_a_wrong_value_is_red_and_the_focus_on_within_100_ms_under_load(
         qtbot, two_busy_processes):
     w = make_window(qtbot, demo_patient())
     try:
-        qtbot.waitUntil(lambda: len(w.results.current_keys()) == 4 and w.view.is_idle(),
-                        timeout=4 * WAIT_MS)
+        qtbot.waitUntil(lambda: window_settled(w), timeout=4 * WAIT_MS)
         two_busy_processes()
         row = w.table.visits[0]
         for cell, wrong in (("flexion", "190"), ("abduction", "abc"), ("adduction", "-5"),
@@ -308,8 +313,7 @@ def test_the_print_preview_appears_within_5_s_when_the_window_has_its_results(
     monkeypatch.setattr(report_preview.ReportPreview, "open", lambda self: opened.append(self))
     w = make_window(qtbot, demo_patient())
     try:
-        qtbot.waitUntil(lambda: len(w.results.current_keys()) == 4 and w.view.is_idle()
-                        and not w.train_runner.is_busy(), timeout=4 * WAIT_MS)
+        qtbot.waitUntil(lambda: window_settled(w), timeout=4 * WAIT_MS)
         start = time.perf_counter()
         with qtbot.waitSignal(w.report_ready, timeout=60_000):
             w.print_report()
@@ -368,3 +372,19 @@ def test_file_new_starts_with_the_model_the_2007_paper_recommends(qtbot, window)
     qtbot.keyClick(window, Qt.Key.Key_N, Qt.KeyboardModifier.ControlModifier)
     assert window.arm.model_value() == NEW_PATIENT_MODEL == "shoulder-complex"
     assert window.results.settings.model == "shoulder-complex"
+
+
+def test_a_visit_being_corrected_keeps_its_place_in_the_figure(qtbot):
+    w = make_window(qtbot, demo_patient())
+    try:
+        qtbot.waitUntil(lambda: len(w.results.current_keys()) == 4, timeout=4 * WAIT_MS)
+        type_into(qtbot, w.table.visits[0].edits["flexion"], "19")  # on its way to 190
+        assert shown(w) == {"V1", "V3", "Vh"} and w.comparison.keys() == ("V3", "Vh")
+        for name in ("date", *w.table.visits[0].edits):
+            edit = w.table.visits[0].date if name == "date" else w.table.visits[0].edits[name]
+            edit.setFocus()
+            edit.selectAll()
+            qtbot.keyClick(edit, Qt.Key.Key_Delete)
+        assert shown(w) == {"V2", "V3", "Vh"}  # a visit cleared away is no longer drawn
+    finally:
+        close_window(w)

@@ -424,13 +424,15 @@ class MainWindow(QMainWindow):
     def _follow_sheet(self, *_args) -> None:
         """While the sheet leads: the newest complete visit is compared with the reference,
         and the first visit, the newest and the reference are drawn (by date; rows without a
-        date in sheet order)."""
+        date in sheet order). A visit being corrected keeps its place while it has a result
+        (shown out of date), so the figure does not jump with every key."""
         if self.patient.view_choice is not None:
             return
         ref = self.results.reference_key()
         done = [(row.date.value() or dt.date.min, i, row.key)
-                for i, row in enumerate(self.table.visits) if row.is_complete()
-                and not any(edit.error for edit in row.edits.values())]
+                for i, row in enumerate(self.table.visits) if not row.is_blank() and (
+                    self.results.last_outcome(row.key) is not None or row.is_complete()
+                    and not any(edit.error for edit in row.edits.values()))]
         done.sort()
         newest = done[-1][2] if done else "V1"
         shown = {done[0][2], newest, ref} if done else {ref}
