@@ -1,8 +1,10 @@
 """The continuum volume: cube refinement with an exact reachability test at cube corners.
 
-For models whose shoulder does not move (simplified, no-girdle), `kernels.reach_margin`
-decides for any point whether the wrist can be there, by searching the circle of elbow
-positions that put it there. Cubes are classified by their eight corners: all reachable is
+An exact test decides for any point whether the wrist can be there: `kernels.reach_margin`
+for models whose shoulder does not move (simplified, no-girdle), by searching the circle of
+elbow positions that put it there, and `girdle_reach.girdle_margin` for the shoulder complex
+with the girdle fixed by the humerus. The functions here take that test as a callable
+`test(pts, out)` and run it in chunks. Cubes are classified by their eight corners: all reachable is
 inner, none reachable is empty, mixed is surface. Surface cubes are split into eight and
 only their new corners are tested, so the work follows the surface, not the volume.
 
@@ -29,24 +31,24 @@ _CORNERS = np.array([[(b >> 2) & 1, (b >> 1) & 1, b & 1] for b in range(8)])
 _BITS = (1 << np.arange(8)).astype(np.uint8)
 
 
-def _reachable(runner, P, pts, span):
+def _reachable(runner, test, pts, span):
     """Reachability (uint8) of many points, in chunks on the runner's threads."""
     out = np.zeros(len(pts), dtype=np.uint8)
     step = 4096
     parts = [(i, min(len(pts), i + step)) for i in range(0, len(pts), step)]
 
     def work(part):
-        K.reachable_points(P, pts[part[0]:part[1]], out[part[0]:part[1]])
+        test(pts[part[0]:part[1]], out[part[0]:part[1]])
         return part[1] - part[0]
 
     runner.map(work, parts or [(0, 0)], span)
     return out
 
 
-def first_level(runner, P, origin, h, n, hit_grid, span):
+def first_level(runner, test, origin, h, n, hit_grid, span):
     """Classify the level-0 cubes: (inner cells, surface cells, their masks, points tested)."""
     lattice = np.stack(np.meshgrid(*(np.arange(n + 1),) * 3, indexing="ij"), -1).reshape(-1, 3)
-    inside = _reachable(runner, P, origin + lattice * h, span).reshape(n + 1, n + 1, n + 1)
+    inside = _reachable(runner, test, origin + lattice * h, span).reshape(n + 1, n + 1, n + 1)
     mask = np.zeros((n, n, n), dtype=np.uint8)
     for b, (i, j, k) in enumerate(_CORNERS):
         mask |= inside[i:i + n, j:j + n, k:k + n] * np.uint8(1 << b)
@@ -68,7 +70,7 @@ def corner_share(masks: np.ndarray) -> float:
     return float(np.unpackbits(masks[:, None], axis=1).sum()) / 8.0
 
 
-def refine(runner, P, origin, h, cells, masks, span):
+def refine(runner, test, origin, h, cells, masks, span):
     """Split surface cubes (level cell size h) into children of size h/2 and classify them.
 
     Returns (inner children, surface children, their masks, points tested).
@@ -83,7 +85,7 @@ def refine(runner, P, origin, h, cells, masks, span):
     keys = (new[:, 0].astype(np.int64) * size + new[:, 1]) * size + new[:, 2]
     uniq, inverse = np.unique(keys, return_inverse=True)
     coords = np.stack([uniq // (size * size), (uniq // size) % size, uniq % size], axis=1)
-    values = _reachable(runner, P, origin + coords * hc, span)
+    values = _reachable(runner, test, origin + coords * hc, span)
     vals = np.zeros((m, 27), dtype=np.uint8)
     vals[:, _NEW] = values[inverse.reshape(-1)].reshape(m, _NEW.sum())
     parent_bits = ((masks[:, None] & _BITS[None, :]) > 0).astype(np.uint8)  # (m, 8)
@@ -147,7 +149,7 @@ class Strata:
                  | np.isin(k, self.shell_keys))
 
 
-def stratified_volume(runner, P, origin, h, strata: Strata, inner_cm3: float, seed, span,
+def stratified_volume(runner, test, origin, h, strata: Strata, inner_cm3: float, seed, span,
                       per_cube=2, inner_points=20_000, rest_points=20_000):
     """Unbiased volume of the reachable set (cm³) by stratified Monte Carlo.
 
@@ -169,7 +171,7 @@ def stratified_volume(runner, P, origin, h, strata: Strata, inner_cm3: float, se
             continue
         k = max(2, per_cube)
         pts = (cells[:, None, :] + rng.random((m, k, 3))).reshape(-1, 3) * h + origin
-        hit = _reachable(runner, P, pts, span).reshape(m, k).astype(np.float64)
+        hit = _reachable(runner, test, pts, span).reshape(m, k).astype(np.float64)
         shares[name] = hit.mean(axis=1)
         estimate += shares[name].sum() * cube
         variance += (hit.var(axis=1, ddof=1) / k).sum() * cube ** 2
@@ -185,7 +187,7 @@ def stratified_volume(runner, P, origin, h, strata: Strata, inner_cm3: float, se
         cells, sizes = np.concatenate(cells), np.concatenate(sizes)
         pick = rng.choice(len(cells), size=inner_points, p=sizes ** 3 / (sizes ** 3).sum())
         pts = origin + (cells[pick] + rng.random((inner_points, 3))) * sizes[pick, None]
-        inner_share = p = _reachable(runner, P, pts, span).mean()
+        inner_share = p = _reachable(runner, test, pts, span).mean()
         estimate += p * inner_cm3
         variance += p * (1 - p) / (inner_points - 1) * inner_cm3 ** 2
         tested += inner_points
@@ -196,7 +198,7 @@ def stratified_volume(runner, P, origin, h, strata: Strata, inner_cm3: float, se
     rest = strata.in_rest(cells)
     rest_cm3 = total ** 3 - inner_cm3 - (len(strata.surface) + len(strata.shell)) * cube
     if rest.sum() > 1 and rest_cm3 > 0:
-        p = _reachable(runner, P, pts[rest], span).mean()
+        p = _reachable(runner, test, pts[rest], span).mean()
         estimate += p * rest_cm3
         # with no hit, bound the share by the rule of three (95 %) rather than claim zero
         q = max(p, 3.0 / rest.sum())

@@ -9,8 +9,10 @@ reported as V ± V_S / 2.
 Method "paper" keeps the papers' fixed 5° sweep at every level (`_forward`). Method
 "adaptive" replaces the sweep by an exact reachability test at cube corners and measures
 the volume by stratified Monte Carlo (`_continuum`, continuum.py), so V converges to the
-volume of the model's continuous workspace. The test needs a shoulder that does not move,
-so models with a girdle use the papers' sweep (with the girdle angles swept too).
+volume of the model's continuous workspace. The test exists for a shoulder that does not
+move (kernels.py) and for the shoulder complex with one girdle position per humeral
+orientation (girdle_reach.py); a girdle swept over its ranges (and the constant-girdle
+baseline) adds two free angles to the inverse problem, so those use the papers' sweep.
 """
 
 from __future__ import annotations
@@ -21,9 +23,11 @@ import threading
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from functools import partial
 
 import numpy as np
 
+from . import girdle_reach as GR
 from . import kernels as K
 from .inputs import ArmInputs
 from .limits import elevation_range, girdle_length_ratio, protraction_range
@@ -112,6 +116,13 @@ def rotation_span(lim, model: str) -> tuple[float, float]:
 
 def has_girdle(settings: Settings) -> bool:
     return settings.model in ("shoulder-complex", "constant-girdle")
+
+
+def has_exact_test(settings: Settings) -> bool:
+    """Whether an exact reachability test exists: the shoulder fixed, or fixed by the humerus."""
+    if not has_girdle(settings):
+        return True
+    return settings.model == "shoulder-complex" and settings.girdle != "sweep"
 
 
 @dataclass(frozen=True)
@@ -284,6 +295,13 @@ class _Problem:
                            indexing="ij")
         return np.stack([u.ravel(), v.ravel()], axis=1)
 
+    def reach_test(self):
+        """The exact test continuum.py runs on chunks of points, `test(pts, out)`."""
+        if has_girdle(self.settings):
+            table = GR.girdle_table(self.girdle_rows(), self.dom.girdle_shift_cm + 0.1)
+            return partial(GR.reachable_points, self.P, table)
+        return partial(K.reachable_points, self.P)
+
     def sweep(self, runner, grid, h, span, keep: str = "display"):
         """The papers' sweep at the set resolution, marking `grid` at cell size h.
 
@@ -319,7 +337,7 @@ def compute_volume(inputs: ArmInputs, settings: Settings, progress: ProgressFn |
     """Run the cube refinement for the left arm; the caller mirrors for the right arm."""
     prob = _Problem(inputs, settings, display_points)
     runner = _Runner(progress, cancel, threads or min(2, os.cpu_count() or 1))
-    if settings.method == "adaptive" and not has_girdle(settings):
+    if settings.method == "adaptive" and has_exact_test(settings):
         result = _continuum(prob, runner)
     else:
         result = _forward(prob, runner)
@@ -374,8 +392,8 @@ def _forward(prob: _Problem, runner: _Runner) -> VolumeResult:
     frac = weights.reshape(m, f, m, f, m, f).mean(axis=(1, 3, 5)).astype(np.float32)
     notes = [] if converged else _not_converged_note(st)
     if st.method == "adaptive":
-        notes.append("models with a girdle use the papers' fixed sweep; the converged method "
-                     "is for models whose shoulder does not move")
+        notes.append("a girdle swept over its ranges uses the papers' fixed sweep; the "
+                     "converged method needs one girdle position per humeral orientation")
     last = levels[-1]
     return VolumeResult(levels, Occupancy(frac, prob.origin, h * f), points, last.volume_cm3,
                         last.surface_cm3 / 2, converged, "paper", notes)
@@ -392,11 +410,11 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
     """
     from . import continuum as C
 
-    st, P, origin = prob.settings, prob.P, prob.origin
+    st, test, origin = prob.settings, prob.reach_test(), prob.origin
     n, h = prob.n0, prob.h0
     grid = np.full((n, n, n), K.CANDIDATE, dtype=np.uint8)
     poses, points = prob.sweep(runner, grid, h, (0.0, 0.04))
-    inner, cells, masks, work = C.first_level(runner, P, origin, h, n, grid, (0.04, 0.1))
+    inner, cells, masks, work = C.first_level(runner, test, origin, h, n, grid, (0.04, 0.1))
     inner_by_level = [inner]
     inner_cm3 = len(inner) * h ** 3
     levels = [Level(n, h, inner_cm3, len(cells) * h ** 3,
@@ -410,7 +428,7 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
                 runner.check()
                 estimate, sigma, surface_share, shell_share, inner_share, sampled = \
                     C.stratified_volume(
-                        runner, P, origin, h, strata, inner_cm3, 1000 + level,
+                        runner, test, origin, h, strata, inner_cm3, 1000 + level,
                         prob.span(level), per_cube)
                 if 3.0 * sigma <= st.rel_error * estimate:
                     break
@@ -422,7 +440,7 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
                 break
         runner.check()
         level += 1
-        inner, cells, masks, work = C.refine(runner, P, origin, h, cells, masks,
+        inner, cells, masks, work = C.refine(runner, test, origin, h, cells, masks,
                                              prob.span(level))
         n, h = 2 * n, h / 2.0
         inner_by_level.append(inner)

@@ -1,0 +1,316 @@
+"""Inverse reachability for the shoulder complex with the girdle fixed by the humerus.
+
+In the 2007 model read as "one girdle position per humeral orientation", the girdle takes
+fixed shares (u_de, u_rp) of its ranges (eqs. A.6-A.7) at the humeral elevation φ, and its
+length follows eq. A.5. With u = Q (0, 0, -1) the humerus direction, φ = arccos(-u_z),
+negative when u_y < 0 (behind the frontal plane; in the order RA RF RR this is the paper's
+φF >= 0 rule). So the glenohumeral centre S depends on φ alone, and the elbow
+E(u) = S(φ) + dH u does not depend on the rotation about the humerus.
+
+A wrist point W is reachable when some u puts E at distance dF from W and the humeral frame
+the forearm direction then needs lies within the coupled limits, clear of the body. The
+construction is exact in φ: for a given signed φ the shoulder is fixed, so u must lie both
+on the horizontal circle u_z = -cos φ and on the cone about W - S(φ) whose half-angle the
+triangle (dH, dF, |W - S|) fixes. Two circles on the unit sphere meet in at most two points,
+in closed form. Where they meet, D(φ) = m sin φ - |k| >= 0 (below); D is scanned over
+φ in [0°, 180°] for each sign branch and its roots are found by regula falsi, giving bands
+[φa, φb]. Each band's solutions form a closed curve, walked by τ in [0, 2π) with
+φ = φa + (φb - φa)(1 - cos τ)/2 and the two intersection points on either half, so the
+folds at the band's ends are passed at finite speed. The walk takes smaller steps where
+the humeral frame nears gimbal lock (the Euler angles turn fast there), and the best
+samples are refined by golden-section search, as `kernels.reach_margin` does for a fixed
+shoulder.
+
+The margin is in cm (>= 0: reachable), so continuum.py's corner classification and
+stratified Monte Carlo use it unchanged. `girdle_table` packs the share pairs: one pair for
+the middle of the ranges, four for the "extremes" reading (reachable under any of them).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from . import kernels as K
+
+DEG = math.pi / 180.0
+
+PHI_STEPS = 36  # D(φ) is sampled every 5° of humeral elevation
+TAU_STEP = 2.0 * math.pi / 36  # the walk's step along a band, far from gimbal lock
+LOCK_FLOOR = 0.02  # the step shrinks with cos(middle Euler angle), down to this share
+GOLDEN_STEPS = 18
+MAX_BANDS = 8
+MAX_SAMPLES = 2048  # the walk's samples along one band (36 far from gimbal lock)
+HOPELESS_CM = 12.0  # a best sample this far outside cannot be lifted to >= 0 by refining
+
+G_COUNT, G_SHIFT, G_PAIRS = 0, 1, 2  # layout of the girdle table
+
+
+def girdle_table(shares, shift_cm: float) -> np.ndarray:
+    """The kernel's girdle table: count, the shoulder's largest shift from rest, the pairs."""
+    pairs = np.asarray(shares, dtype=np.float64).reshape(-1, 2)
+    return np.concatenate([[len(pairs), shift_cm], pairs.ravel()])
+
+
+@njit(nogil=True, cache=True, inline="always")
+def shoulder_at(P, phi, ude, urp):
+    """Glenohumeral centre of the left arm at signed humeral elevation φ (degrees).
+
+    The girdle is at shares ude, urp of its ranges (eqs. A.6-A.7) and of length eq. A.5;
+    protraction is forward, elevation up.
+    """
+    d = P[K.P_DSG] * (-1.6e-5 * phi * phi + 3e-4 * phi + 1.0)
+    de_lo = 0.0021 * phi * phi - 0.04 * phi - 14.0
+    de_hi = 0.0013 * phi * phi - 0.03 * phi + 30.0
+    rp_lo = -0.0012 * phi * phi + 0.15 * phi - 26.0
+    rp_hi = -0.0022 * phi * phi + 0.15 * phi + 30.0
+    de = (de_lo + ude * (de_hi - de_lo)) * DEG
+    rp = (rp_lo + urp * (rp_hi - rp_lo)) * DEG
+    x = -d * math.cos(rp)
+    return x * math.cos(de), d * math.sin(rp), -x * math.sin(de)
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _circles(P, x, y, z, ude, urp, sign, phi):
+    """Where the elevation circle meets the elbow cone at |φ| = phi (degrees).
+
+    Returns (D, S, β0, cos(β - β0)): D >= 0 when they meet, at azimuths β0 ± acos(.).
+    """
+    dh, df = P[K.P_DH], P[K.P_DF]
+    sx, sy, sz = shoulder_at(P, sign * phi, ude, urp)
+    cx, cy, cz = x - sx, y - sy, z - sz
+    rho = math.sqrt(cx * cx + cy * cy + cz * cz)
+    if rho < 1e-9:
+        return -2.0, sx, sy, sz, 0.0, 0.0
+    cos_al = (dh * dh + rho * rho - df * df) / (2.0 * dh * rho)
+    nx, ny, nz = cx / rho, cy / rho, cz / rho
+    m = math.sqrt(nx * nx + ny * ny)
+    sp, cp = math.sin(phi * DEG), math.cos(phi * DEG)
+    k = cos_al + cp * nz  # u.n = cos α with u_z = -cos φ: m sin φ cos(β - β0) = k
+    ms = m * sp
+    cosb = k / ms if ms > 1e-12 else (1.0 if k >= 0.0 else -1.0)
+    return ms - abs(k), sx, sy, sz, math.atan2(ny, nx), min(1.0, max(-1.0, cosb))
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
+    """Margin (cm) of the pose with shoulder S and humerus direction u reaching W.
+
+    Also returns the cosine of the middle Euler angle (small near gimbal lock).
+    """
+    dh, df = P[K.P_DH], P[K.P_DF]
+    ex, ey, ez = sx + dh * ux, sy + dh * uy, sz + dh * uz
+    wx, wy, wz = (x - ex) / df, (y - ey) / df, (z - ez) / df
+    sin_e = min(1.0, max(-1.0, -(ux * wx + uy * wy + uz * wz)))
+    e1 = math.asin(sin_e) / DEG
+    best = -1e9
+    lock = 0.0
+    for branch in range(2):
+        e = e1 if branch == 0 else -180.0 - e1
+        if branch == 1 and P[K.P_EM] >= -90.0:
+            break
+        ce = math.cos(e * DEG)
+        if abs(ce) < 1e-9:
+            ce = 1e-9
+        # humeral frame columns: Q ez = -u, Q ey = (w + sinE u) / cosE, Q ex = ey x ez
+        yx, yy, yz = (wx + sin_e * ux) / ce, (wy + sin_e * uy) / ce, (wz + sin_e * uz) / ce
+        zx, zy, zz = -ux, -uy, -uz
+        xx, xy, xz = yy * zz - yz * zy, yz * zx - yx * zz, yx * zy - yy * zx
+        s = K._euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e)
+        if s > best:
+            best = s
+        lock = max(lock, abs(xz) if P[K.P_ORDER] == 0.0 else abs(zy))  # sine of middle angle
+    g = best * DEG * df
+    if P[K.P_BODY] != 0.0 and g > -1e8:
+        g = min(g, K._body_clearance(P, sx, sy, sz, ex, ey, ez))
+        g = min(g, K._body_clearance(P, ex, ey, ez, x, y, z))
+    return g, math.sqrt(max(0.0, 1.0 - lock * lock))
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
+    """Margin (cm) and lock cosine at parameter τ on the band [pa, pb] of one sign branch."""
+    phi = pa + (pb - pa) * 0.5 * (1.0 - math.cos(tau))
+    _, sx, sy, sz, b0, cosb = _circles(P, x, y, z, ude, urp, sign, phi)
+    half = math.acos(cosb)
+    beta = b0 + half if math.sin(tau) >= 0.0 else b0 - half
+    sp = math.sin(phi * DEG)
+    ux, uy, uz = sp * math.cos(beta), sp * math.sin(beta), -math.cos(phi * DEG)
+    g, c = _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz)
+    # the sign branch holds only on its side of the frontal plane (φ < 0 iff u_y < 0)
+    return min(g, sign * uy * P[K.P_DH]), c
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _root(P, x, y, z, ude, urp, sign, lo, dlo, hi, dhi):
+    """A root of D between lo and hi (opposite signs), by the Illinois regula falsi."""
+    side = 0
+    for _ in range(60):
+        mid = (lo * dhi - hi * dlo) / (dhi - dlo)
+        if not lo < mid < hi:
+            mid = 0.5 * (lo + hi)
+        dm = _circles(P, x, y, z, ude, urp, sign, mid)[0]
+        if (dm >= 0.0) == (dlo >= 0.0):
+            lo, dlo = mid, dm
+            if side == -1:
+                dhi *= 0.5
+            side = -1
+        else:
+            hi, dhi = mid, dm
+            if side == 1:
+                dlo *= 0.5
+            side = 1
+        if hi - lo < 1e-9:
+            break
+    return lo if dlo >= 0.0 else hi
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _golden_max_d(P, x, y, z, ude, urp, sign, lo, hi):
+    """Largest D on [lo, hi] by golden-section search: (where, value)."""
+    invphi = 0.6180339887498949
+    c = hi - invphi * (hi - lo)
+    d = lo + invphi * (hi - lo)
+    fc = _circles(P, x, y, z, ude, urp, sign, c)[0]
+    fd = _circles(P, x, y, z, ude, urp, sign, d)[0]
+    for _ in range(30):
+        if max(fc, fd) >= 0.0:
+            break
+        if fc > fd:
+            hi, d, fd = d, c, fc
+            c = hi - invphi * (hi - lo)
+            fc = _circles(P, x, y, z, ude, urp, sign, c)[0]
+        else:
+            lo, c, fc = c, d, fd
+            d = lo + invphi * (hi - lo)
+            fd = _circles(P, x, y, z, ude, urp, sign, d)[0]
+    return (c, fc) if fc > fd else (d, fd)
+
+
+@njit(nogil=True, cache=True)
+def _bands(P, x, y, z, ude, urp, sign, out):
+    """The φ intervals (degrees) where solutions exist, written to out; returns their count.
+
+    D(0°) and D(180°) are <= 0, so every band is bracketed by sign changes of the 5° samples;
+    a band thinner than a sample step shows as a sampled local maximum of D just below zero
+    (D is smooth, its second derivative a few units), found by golden-section search.
+    """
+    step = 180.0 / PHI_STEPS
+    ds = np.empty(PHI_STEPS + 1)
+    for i in range(PHI_STEPS + 1):
+        ds[i] = _circles(P, x, y, z, ude, urp, sign, i * step)[0]
+    count = 0
+    start = -1.0
+    for i in range(PHI_STEPS):
+        lo, hi = i * step, (i + 1) * step
+        dlo, dhi = ds[i], ds[i + 1]
+        if dlo < 0.0 and dhi < 0.0 and i > 0 and dlo > -0.1 and dlo >= ds[i - 1] \
+                and dlo >= dhi:
+            peak, dpeak = _golden_max_d(P, x, y, z, ude, urp, sign, lo - step, hi)
+            if dpeak >= 0.0 and count < MAX_BANDS:
+                a = _root(P, x, y, z, ude, urp, sign, lo - step, ds[i - 1], peak, dpeak)
+                b = _root(P, x, y, z, ude, urp, sign, peak, dpeak, hi, dhi)
+                out[count, 0], out[count, 1] = a, b
+                count += 1
+            continue
+        if (dlo >= 0.0) == (dhi >= 0.0):
+            continue
+        r = _root(P, x, y, z, ude, urp, sign, lo, dlo, hi, dhi)
+        if dhi >= 0.0:
+            start = r
+        elif start >= 0.0 and count < MAX_BANDS:
+            out[count, 0], out[count, 1] = start, r
+            count += 1
+            start = -1.0
+    return count
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _golden_band(P, x, y, z, ude, urp, sign, pa, pb, lo, hi):
+    """Largest margin on [lo, hi] of a band by golden-section search (stops at >= 0)."""
+    invphi = 0.6180339887498949
+    c = hi - invphi * (hi - lo)
+    d = lo + invphi * (hi - lo)
+    gc = _on_band(P, x, y, z, ude, urp, sign, pa, pb, c)[0]
+    gd = _on_band(P, x, y, z, ude, urp, sign, pa, pb, d)[0]
+    for _ in range(GOLDEN_STEPS):
+        if max(gc, gd) >= 0.0:
+            break
+        if gc > gd:
+            hi, d, gd = d, c, gc
+            c = hi - invphi * (hi - lo)
+            gc = _on_band(P, x, y, z, ude, urp, sign, pa, pb, c)[0]
+        else:
+            lo, c, gc = c, d, gd
+            d = lo + invphi * (hi - lo)
+            gd = _on_band(P, x, y, z, ude, urp, sign, pa, pb, d)[0]
+    return max(gc, gd)
+
+
+@njit(nogil=True, cache=True)
+def _band_margin(P, x, y, z, ude, urp, sign, pa, pb):
+    """Largest margin (cm) along one band: an adaptive walk, then golden-section search.
+
+    The margin is a minimum of several constraints, so its peaks can be narrow where two of
+    them cross: every local maximum of the walk's samples that could reach zero is refined.
+    """
+    taus = np.empty(MAX_SAMPLES + 1)
+    gs = np.empty(MAX_SAMPLES + 1)
+    tau = 0.0
+    two_pi = 2.0 * math.pi
+    n = 0
+    while tau < two_pi and n < MAX_SAMPLES:
+        g, c = _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau)
+        if g >= 0.0:
+            return g
+        taus[n], gs[n] = tau, g
+        n += 1
+        tau += TAU_STEP * max(c, LOCK_FLOOR)
+    taus[n], gs[n] = two_pi, gs[0]  # the band is a closed curve
+    best = gs[:n].max()
+    for i in range(n):
+        g = gs[i]
+        before = gs[i - 1] if i > 0 else gs[n - 1]
+        if g < -HOPELESS_CM or g < before or g < gs[i + 1]:
+            continue
+        lo = taus[i - 1] if i > 0 else taus[n - 1] - two_pi
+        best = max(best, _golden_band(P, x, y, z, ude, urp, sign, pa, pb, lo, taus[i + 1]))
+        if best >= 0.0:
+            return best
+    return best
+
+
+@njit(nogil=True, cache=True)
+def girdle_margin(P, G, x, y, z):
+    """Largest margin (cm) over all poses putting the wrist at (x, y, z); >= 0: reachable."""
+    dh, df = P[K.P_DH], P[K.P_DF]
+    dx, dy, dz = x + P[K.P_DSG], y, z
+    r = math.sqrt(dx * dx + dy * dy + dz * dz)
+    shift = G[G_SHIFT]
+    if r - shift >= dh + df:  # beyond reach from any shoulder position
+        return dh + df - (r - shift)
+    if r + shift <= dh - df:
+        return r + shift - (dh - df)
+    bands = np.empty((MAX_BANDS, 2))
+    best = -1e18
+    for j in range(int(G[G_COUNT])):
+        ude, urp = G[G_PAIRS + 2 * j], G[G_PAIRS + 2 * j + 1]
+        for sign in (1.0, -1.0):
+            n = _bands(P, x, y, z, ude, urp, sign, bands)
+            if n == 0:  # no band: how far the cone is from the circle, in cm
+                best = max(best, -df)
+            for b in range(n):
+                g = _band_margin(P, x, y, z, ude, urp, sign, bands[b, 0], bands[b, 1])
+                if g >= 0.0:
+                    return g
+                best = max(best, g)
+    return best
+
+
+@njit(nogil=True, cache=True)
+def reachable_points(P, G, pts, out):
+    """out[i] = 1 where pts[i] (cm, left arm) is reachable, else 0."""
+    for i in range(pts.shape[0]):
+        out[i] = 1 if girdle_margin(P, G, pts[i, 0], pts[i, 1], pts[i, 2]) >= 0.0 else 0
