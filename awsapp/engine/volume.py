@@ -118,6 +118,16 @@ def has_girdle(settings: Settings) -> bool:
     return settings.model in ("shoulder-complex", "constant-girdle")
 
 
+def girdle_shares(settings: Settings) -> np.ndarray:
+    """Girdle positions as shares (u_de, u_rp) of the ranges of eqs. A.6-A.7.
+
+    The middle reading is one position; the others are bounded by the four corners.
+    """
+    if settings.girdle == "mean":
+        return np.full((1, 2), 0.5)
+    return np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+
+
 def has_exact_test(settings: Settings) -> bool:
     """Whether an exact reachability test exists: the shoulder fixed, or fixed by the humerus."""
     if not has_girdle(settings):
@@ -149,7 +159,10 @@ def pose_domain(inputs: ArmInputs, settings: Settings) -> Domain:
     widths = [lim.AM - lim.Am, wf, max(wr, 0.0), lim.EFM - lim.EFm]
     shift = 0.0
     if has_girdle(settings):
-        phi = np.linspace(-180, 180, 721)
+        # the humeral elevations the limits allow (either side of the frontal plane)
+        reach = np.degrees(np.arccos(np.cos(np.radians(aa)) * np.cos(np.radians(ff))))
+        phi_max = float(reach.max()) + 1.0
+        phi = np.linspace(-phi_max, phi_max, 721)
         if settings.model == "shoulder-complex":
             de_lo, de_hi = elevation_range(phi)
             rp_lo, rp_hi = protraction_range(phi)
@@ -159,14 +172,15 @@ def pose_domain(inputs: ArmInputs, settings: Settings) -> Domain:
             rp_lo, rp_hi = np.full_like(phi, -26.0), np.full_like(phi, 30.0)
             ratio = np.ones_like(phi)
         d = seg.shoulder_girdle * ratio
-        # farthest the shoulder can get from rest: corners of the girdle range at every φ
-        for de in (de_lo, de_hi):
-            for rp in (rp_lo, rp_hi):
-                x = -d * np.cos(np.radians(rp)) * np.cos(np.radians(de))
-                y = d * np.sin(np.radians(rp))
-                z = d * np.cos(np.radians(rp)) * np.sin(np.radians(de))
-                shift = max(shift, float(np.max(np.hypot(np.hypot(x + seg.shoulder_girdle, y),
-                                                         z))))
+        # farthest the shoulder can get from rest: at the girdle positions used, at every φ
+        # (the corners of the range bound every position in it)
+        for u_de, u_rp in girdle_shares(settings):
+            de = np.radians(de_lo + u_de * (de_hi - de_lo))
+            rp = np.radians(rp_lo + u_rp * (rp_hi - rp_lo))
+            x = -d * np.cos(rp) * np.cos(de)
+            y = d * np.sin(rp)
+            z = d * np.cos(rp) * np.sin(de)
+            shift = max(shift, float(np.max(np.hypot(np.hypot(x + seg.shoulder_girdle, y), z))))
         widths += [float(np.max(de_hi - de_lo)), float(np.max(rp_hi - rp_lo))]
     return Domain(np.array(widths), shift)
 
@@ -284,10 +298,10 @@ class _Problem:
     def girdle_rows(self) -> np.ndarray:
         """Girdle coordinates visited for each humeral orientation by the sweep."""
         st = self.settings
-        if not has_girdle(st) or st.girdle == "mean":  # one shoulder position per pose
+        if not has_girdle(st):
             return np.full((1, 2), 0.5)
-        if st.girdle == "extremes":
-            return np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+        if st.girdle != "sweep":
+            return girdle_shares(st)
         # sweep: both girdle angles in steps of at most the resolution
         w = self.dom.widths[4:6]
         counts = np.maximum(1, np.ceil(w / st.resolution_deg - 1e-9)).astype(int)
