@@ -1,6 +1,6 @@
 """The continuum volume: cube refinement with an exact reachability test at cube corners.
 
-An exact test decides for any point whether the wrist can be there: `kernels.reach_margin`
+An exact test decides for any point whether the wrist can be there: `inverse.reach_margin`
 for models whose shoulder does not move (simplified, no-girdle), by searching the circle of
 elbow positions that put it there, and `girdle_reach.girdle_margin` for the shoulder complex
 with the girdle fixed by the humerus. The functions here take that test as a callable
@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import kernels as K
+from .grid import HIT
 
 _OFF3 = np.stack(np.meshgrid(range(3), range(3), range(3), indexing="ij"), -1).reshape(-1, 3)
 _EVEN = np.all(_OFF3 % 2 == 0, axis=1)
@@ -52,7 +52,7 @@ def first_level(runner, test, origin, h, n, hit_grid, span):
     mask = np.zeros((n, n, n), dtype=np.uint8)
     for b, (i, j, k) in enumerate(_CORNERS):
         mask |= inside[i:i + n, j:j + n, k:k + n] * np.uint8(1 << b)
-    hit = hit_grid == K.HIT
+    hit = hit_grid == HIT
     return (*_classify(mask, np.argwhere((mask > 0) | hit), hit), len(lattice))
 
 

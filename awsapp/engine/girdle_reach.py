@@ -33,9 +33,10 @@ import math
 import numpy as np
 from numba import njit
 
-from . import kernels as K
-
-DEG = math.pi / 180.0
+from .collision import body_clearance
+from .inverse import _euler_slack
+from .limits import girdle_shoulder
+from .params import DEG, ORDER_RR_RA_RF, P_BODY, P_DF, P_DH, P_DSG, P_EM, P_ORDER
 
 PHI_STEPS = 36  # D(φ) is sampled every 5° of humeral elevation
 TAU_STEP = 2.0 * math.pi / 36  # the walk's step along a band, far from gimbal lock
@@ -55,31 +56,13 @@ def girdle_table(shares, shift_cm: float) -> np.ndarray:
 
 
 @njit(nogil=True, cache=True, inline="always")
-def shoulder_at(P, phi, ude, urp):
-    """Glenohumeral centre of the left arm at signed humeral elevation φ (degrees).
-
-    The girdle is at shares ude, urp of its ranges (eqs. A.6-A.7) and of length eq. A.5;
-    protraction is forward, elevation up.
-    """
-    d = P[K.P_DSG] * (-1.6e-5 * phi * phi + 3e-4 * phi + 1.0)
-    de_lo = 0.0021 * phi * phi - 0.04 * phi - 14.0
-    de_hi = 0.0013 * phi * phi - 0.03 * phi + 30.0
-    rp_lo = -0.0012 * phi * phi + 0.15 * phi - 26.0
-    rp_hi = -0.0022 * phi * phi + 0.15 * phi + 30.0
-    de = (de_lo + ude * (de_hi - de_lo)) * DEG
-    rp = (rp_lo + urp * (rp_hi - rp_lo)) * DEG
-    x = -d * math.cos(rp)
-    return x * math.cos(de), d * math.sin(rp), -x * math.sin(de)
-
-
-@njit(nogil=True, cache=True, inline="always")
 def _circles(P, x, y, z, ude, urp, sign, phi):
     """Where the elevation circle meets the elbow cone at |φ| = phi (degrees).
 
     Returns (D, S, β0, cos(β - β0)): D >= 0 when they meet, at azimuths β0 ± acos(.).
     """
-    dh, df = P[K.P_DH], P[K.P_DF]
-    sx, sy, sz = shoulder_at(P, sign * phi, ude, urp)
+    dh, df = P[P_DH], P[P_DF]
+    sx, sy, sz = girdle_shoulder(P, sign * phi, ude, urp)
     cx, cy, cz = x - sx, y - sy, z - sz
     rho = math.sqrt(cx * cx + cy * cy + cz * cz)
     if rho < 1e-9:
@@ -100,7 +83,7 @@ def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
 
     Also returns the cosine of the middle Euler angle (small near gimbal lock).
     """
-    dh, df = P[K.P_DH], P[K.P_DF]
+    dh, df = P[P_DH], P[P_DF]
     ex, ey, ez = sx + dh * ux, sy + dh * uy, sz + dh * uz
     wx, wy, wz = (x - ex) / df, (y - ey) / df, (z - ez) / df
     sin_e = min(1.0, max(-1.0, -(ux * wx + uy * wy + uz * wz)))
@@ -109,7 +92,7 @@ def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
     lock = 0.0
     for branch in range(2):
         e = e1 if branch == 0 else -180.0 - e1
-        if branch == 1 and P[K.P_EM] >= -90.0:
+        if branch == 1 and P[P_EM] >= -90.0:
             break
         ce = math.cos(e * DEG)
         if abs(ce) < 1e-9:
@@ -118,14 +101,15 @@ def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
         yx, yy, yz = (wx + sin_e * ux) / ce, (wy + sin_e * uy) / ce, (wz + sin_e * uz) / ce
         zx, zy, zz = -ux, -uy, -uz
         xx, xy, xz = yy * zz - yz * zy, yz * zx - yx * zz, yx * zy - yy * zx
-        s = K._euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e)
+        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e)
         if s > best:
             best = s
-        lock = max(lock, abs(xz) if P[K.P_ORDER] == 0.0 else abs(zy))  # sine of middle angle
+        # the sine of the middle Euler angle: A in RR RA RF, F in RA RF RR
+        lock = max(lock, abs(xz) if P[P_ORDER] == ORDER_RR_RA_RF else abs(zy))
     g = best * DEG * df
-    if P[K.P_BODY] != 0.0 and g > -1e8:
-        g = min(g, K._body_clearance(P, sx, sy, sz, ex, ey, ez))
-        g = min(g, K._body_clearance(P, ex, ey, ez, x, y, z))
+    if P[P_BODY] != 0.0 and g > -1e8:
+        g = min(g, body_clearance(P, sx, sy, sz, ex, ey, ez))
+        g = min(g, body_clearance(P, ex, ey, ez, x, y, z))
     return g, math.sqrt(max(0.0, 1.0 - lock * lock))
 
 
@@ -140,7 +124,7 @@ def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
     ux, uy, uz = sp * math.cos(beta), sp * math.sin(beta), -math.cos(phi * DEG)
     g, c = _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz)
     # the sign branch holds only on its side of the frontal plane (φ < 0 iff u_y < 0)
-    return min(g, sign * uy * P[K.P_DH]), c
+    return min(g, sign * uy * P[P_DH]), c
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -285,8 +269,8 @@ def _band_margin(P, x, y, z, ude, urp, sign, pa, pb):
 @njit(nogil=True, cache=True)
 def girdle_margin(P, G, x, y, z):
     """Largest margin (cm) over all poses putting the wrist at (x, y, z); >= 0: reachable."""
-    dh, df = P[K.P_DH], P[K.P_DF]
-    dx, dy, dz = x + P[K.P_DSG], y, z
+    dh, df = P[P_DH], P[P_DF]
+    dx, dy, dz = x + P[P_DSG], y, z
     r = math.sqrt(dx * dx + dy * dy + dz * dz)
     shift = G[G_SHIFT]
     if r - shift >= dh + df:  # beyond reach from any shoulder position
