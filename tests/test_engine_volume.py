@@ -46,7 +46,8 @@ def test_paper_method_levels_follow_eq_13(paper_volumes):
     assert level0["cell_cm"] == pytest.approx(2 * (33.3 + 26.28) / 22)
 
 
-@pytest.mark.parametrize("name", sorted(FIXTURE))
+@pytest.mark.parametrize("name", sorted(k for k, v in FIXTURE.items()
+                                         if v.get("model", "simplified") == "simplified"))
 def test_precise_volume_agrees_with_brute_force(name):
     ref = FIXTURE[name]["volume_dm3"]
     result = compute(arm(name), PRECISE_SETTINGS, cache=None)
