@@ -42,6 +42,7 @@ PHI_STEPS = 36  # D(φ) is sampled every 5° of humeral elevation
 TAU_STEP = 2.0 * math.pi / 36  # the walk's step along a band, far from gimbal lock
 LOCK_FLOOR = 0.02  # the step shrinks with cos(middle Euler angle), down to this share
 GOLDEN_STEPS = 18
+PROBES = 4
 MAX_BANDS = 8
 MAX_SAMPLES = 2048  # the walk's samples along one band (36 far from gimbal lock)
 HOPELESS_CM = 12.0  # a best sample this far outside cannot be lifted to >= 0 by refining
@@ -81,7 +82,9 @@ def _circles(P, x, y, z, ude, urp, sign, phi):
 def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
     """Margin (cm) of the pose with shoulder S and humerus direction u reaching W.
 
-    Also returns the cosine of the middle Euler angle (small near gimbal lock).
+    Also returns the cosine of the middle Euler angle (small near gimbal lock). A pose
+    whose joint margin is already below -HOPELESS_CM skips the body test, which could only
+    lower it.
     """
     dh, df = P[P_DH], P[P_DF]
     ex, ey, ez = sx + dh * ux, sy + dh * uy, sz + dh * uz
@@ -107,7 +110,7 @@ def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
         # the sine of the middle Euler angle: A in RR RA RF, F in RA RF RR
         lock = max(lock, abs(xz) if P[P_ORDER] == ORDER_RR_RA_RF else abs(zy))
     g = best * DEG * df
-    if P[P_BODY] != 0.0 and g > -1e8:
+    if P[P_BODY] != 0.0 and g > -HOPELESS_CM:
         g = min(g, body_clearance(P, sx, sy, sz, ex, ey, ez))
         g = min(g, body_clearance(P, ex, ey, ez, x, y, z))
     return g, math.sqrt(max(0.0, 1.0 - lock * lock))
@@ -122,9 +125,13 @@ def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
     beta = b0 + half if math.sin(tau) >= 0.0 else b0 - half
     sp = math.sin(phi * DEG)
     ux, uy, uz = sp * math.cos(beta), sp * math.sin(beta), -math.cos(phi * DEG)
+    # the sign branch holds only on its side of the frontal plane (φ < 0 iff u_y < 0);
+    # far on the wrong side the pose's own margin cannot matter
+    side = sign * uy * P[P_DH]
+    if side < -HOPELESS_CM:
+        return side, 1.0
     g, c = _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz)
-    # the sign branch holds only on its side of the frontal plane (φ < 0 iff u_y < 0)
-    return min(g, sign * uy * P[P_DH]), c
+    return min(g, side), c
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -240,6 +247,10 @@ def _band_margin(P, x, y, z, ude, urp, sign, pa, pb):
     The margin is a minimum of several constraints, so its peaks can be narrow where two of
     them cross: every local maximum of the walk's samples that could reach zero is refined.
     """
+    for k in range(PROBES):  # a few spread samples find wide feasible windows at once
+        g = _on_band(P, x, y, z, ude, urp, sign, pa, pb, (k + 0.5) * (2.0 * math.pi / PROBES))[0]
+        if g >= 0.0:
+            return g
     taus = np.empty(MAX_SAMPLES + 1)
     gs = np.empty(MAX_SAMPLES + 1)
     tau = 0.0
@@ -281,7 +292,8 @@ def girdle_margin(P, G, x, y, z):
     best = -1e18
     for j in range(int(G[G_COUNT])):
         ude, urp = G[G_PAIRS + 2 * j], G[G_PAIRS + 2 * j + 1]
-        for sign in (1.0, -1.0):
+        first = 1.0 if y >= 0.0 else -1.0  # the humerus most likely points to W's side
+        for sign in (first, -first):
             n = _bands(P, x, y, z, ude, urp, sign, bands)
             if n == 0:  # no band: how far the cone is from the circle, in cm
                 best = max(best, -df)
