@@ -29,6 +29,7 @@ from awsapp.engine.settings import (
     PAPER_SETTINGS,
     PRECISE_SETTINGS,
     SC_PAPER_SETTINGS,
+    SC_PRECISE_SETTINGS,
     Settings,
 )
 from awsapp.engine.training import training_gains
@@ -204,10 +205,13 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     compute(healthy, PAPER_SETTINGS, cache=None)  # compile / load the kernels
     compute(healthy, PRECISE_SETTINGS, cache=None)
     compute(healthy, SC_PAPER_SETTINGS, cache=None)
+    compute(healthy, SC_PRECISE_SETTINGS, cache=None)
     paper_s, paper = _median_time(lambda: compute(healthy, PAPER_SETTINGS, cache=None), repeat)
     sc_s, sc = _median_time(lambda: compute(healthy, SC_PAPER_SETTINGS, cache=None), repeat)
     precise_s, precise = _median_time(lambda: compute(healthy, PRECISE_SETTINGS, cache=None),
                                       max(3, repeat // 2))
+    sc_precise_s, sc_precise = _median_time(
+        lambda: compute(healthy, SC_PRECISE_SETTINGS, cache=None), max(3, repeat // 2))
     sheet_s, sheet_results = _median_time(
         lambda: [compute(a, PAPER_SETTINGS, cache=None) for a in sheet], max(3, repeat // 2))
     plain_s, plain_volume = _median_time(lambda: plain_numpy_volume(healthy, PAPER_SETTINGS), 1)
@@ -223,6 +227,9 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
         "precise_healthy_s": precise_s,
         "precise_healthy_dm3": precise.volume_dm3,
         "precise_healthy_error_dm3": precise.error_dm3,
+        "sc_precise_healthy_s": sc_precise_s,
+        "sc_precise_healthy_dm3": sc_precise.volume_dm3,
+        "sc_precise_healthy_error_dm3": sc_precise.error_dm3,
         "sheet_s": sheet_s,
         "sheet_dm3": [r.volume_dm3 for r in sheet_results],
         "plain_numpy_s": plain_s,
@@ -242,6 +249,8 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
         ("healthy arm, paper settings (5°, ν 10 %)", paper_s, paper.volume_dm3),
         ("healthy arm, shoulder complex, paper settings", sc_s, sc.volume_dm3),
         ("healthy arm, precise (ν 1 %)", precise_s, precise.volume_dm3),
+        ("healthy arm, shoulder complex, precise (ν 1 %)", sc_precise_s,
+         sc_precise.volume_dm3),
         ("whole sheet (3 visits + healthy), paper settings", sheet_s, None),
         ("plain numpy, healthy arm, paper settings", plain_s, plain_volume),
     ]

@@ -62,7 +62,9 @@ METHODS = ("adaptive", "paper")
 """paper: the papers' procedure, fixed 5° sampling and cube refinement only.
 adaptive: an exact reachability test refines the cubes and stratified Monte Carlo measures
 them, so that the estimate converges to the continuum volume of the model (models without
-a girdle; girdle models use the papers' procedure)."""
+a girdle, and the shoulder complex with one girdle position per humeral orientation; a
+girdle swept over its ranges, and the constant-girdle baseline, use the papers'
+procedure)."""
 
 LEGACY_CONVENTIONS = {"rotation_order": "RA*RF*RR", "girdle": "sweep",
                       "counting": "half-surface", "stop_rule": "change"}
@@ -168,3 +170,6 @@ determined by φ, cube refinement until the relative error V_S/V is below 0.1.""
 
 PRECISE_SETTINGS = Settings(rel_error=0.01)
 """The clinic's 'precise' option."""
+
+SC_PRECISE_SETTINGS = Settings(model="shoulder-complex", rel_error=0.01)
+"""The 'precise' option for the shoulder complex: converged, ν = 1 %."""
