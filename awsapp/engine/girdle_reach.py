@@ -18,8 +18,9 @@ in closed form. Where they meet, D(φ) = m sin φ - |k| >= 0 (below); D is scann
 φ = φa + (φb - φa)(1 - cos τ)/2 and the two intersection points on either half, so the
 folds at the band's ends are passed at finite speed. The walk takes smaller steps where
 the humeral frame nears gimbal lock (the Euler angles turn fast there), and the best
-samples are refined by golden-section search, as `kernels.reach_margin` does for a fixed
-shoulder.
+samples are refined by golden-section search, as `inverse.reach_margin` does for a fixed
+shoulder. With the shoulder held at rest the same walk decides random points exactly as
+`inverse.reach_margin` does, which is how it was checked beyond the brute-force fixture.
 
 The margin is in cm (>= 0: reachable), so continuum.py's corner classification and
 stratified Monte Carlo use it unchanged. `girdle_table` packs the share pairs: one pair for
@@ -41,9 +42,9 @@ from .params import DEG, ORDER_RR_RA_RF, P_BODY, P_DF, P_DH, P_DSG, P_EM, P_ORDE
 PHI_STEPS = 36  # D(φ) is sampled every 5° of humeral elevation
 TAU_STEP = 2.0 * math.pi / 36  # the walk's step along a band, far from gimbal lock
 LOCK_FLOOR = 0.02  # the step shrinks with cos(middle Euler angle), down to this share
-GOLDEN_STEPS = 18
-PROBES = 4
-MAX_BANDS = 8
+GOLDEN_STEPS = 18  # golden-section steps per refined local maximum
+PROBES = 4  # spread samples tried on each band before the walk
+MAX_BANDS = 8  # bands of φ per sign branch (one or two in practice)
 MAX_SAMPLES = 2048  # the walk's samples along one band (36 far from gimbal lock)
 HOPELESS_CM = 12.0  # a best sample this far outside cannot be lifted to >= 0 by refining
 
@@ -295,7 +296,7 @@ def girdle_margin(P, G, x, y, z):
         first = 1.0 if y >= 0.0 else -1.0  # the humerus most likely points to W's side
         for sign in (first, -first):
             n = _bands(P, x, y, z, ude, urp, sign, bands)
-            if n == 0:  # no band: how far the cone is from the circle, in cm
+            if n == 0:  # no pose puts the elbow a forearm from W: count it a forearm short
                 best = max(best, -df)
             for b in range(n):
                 g = _band_margin(P, x, y, z, ude, urp, sign, bands[b, 0], bands[b, 1])
