@@ -307,10 +307,15 @@ def test_a_wrong_value_is_red_and_the_focus_on_within_100_ms_under_load(
 
 def test_the_print_preview_appears_within_5_s_when_the_window_has_its_results(
         qtbot, monkeypatch):
+    from awsapp.engine.cache import DEFAULT_CACHE
     from awsapp.gui import report_preview
 
     opened = []
     monkeypatch.setattr(report_preview.ReportPreview, "open", lambda self: opened.append(self))
+    # The report process reads the window's results from the disk cache. Each test has a
+    # cache folder of its own, so results an earlier test left in this process's memory
+    # would be on another test's disk: the window must compute (and store) its own.
+    DEFAULT_CACHE.clear_memory()
     w = make_window(qtbot, demo_patient())
     try:
         qtbot.waitUntil(lambda: window_settled(w), timeout=4 * WAIT_MS)

@@ -19,9 +19,10 @@ from .summary import Layer
 PRINT_DPI = 200
 """Enough for soft translucent shapes 8 cm wide (640 px); at 300 dpi with twofold supersampling the
 two renders took 70 % of a report's time (11 s each on a loaded laptop)."""
-PEELS = 6
-"""Depth peels of a printed view: the visits and the healthy arm give up to six translucent
-surfaces one behind the other."""
+PEELS = 4
+"""Depth peels of a printed view: the nearest four translucent surfaces are sorted exactly,
+the rest blended; side by side with six or ten peels the demo's pictures looked the same,
+at two thirds of the render time."""
 VIEWS = ("anterior", "posterior")
 HEALTHY_OPACITY = 0.15  # the healthy arm is the backdrop the visits are read against
 VISITS_OPACITY = 0.55
