@@ -201,7 +201,7 @@ def test_bundle_builds_installs_and_passes_its_selftest(tmp_path):
         assert match[1] == "bundle"
     # the installed folder stays as installed; numba's cache is in the user's cache folder
     assert sorted(p.relative_to(prefix) for p in prefix.rglob("*")) == before
-    assert list((home / ".cache" / "numba").rglob("forward.*.nbi"))
+    assert list((home / ".cache" / "numba").rglob("sweep.*.nbi"))
 
     # a failure is reported: the bundle's own error path, with an unusable output folder
     (home / "blocked").write_text("a file, not a folder")
