@@ -67,10 +67,11 @@ def test_coupled_limits_at_chosen_angles():
     lo, hi = rotation_range(lim.Rm, lim.RM, 90, 45)
     assert lo == pytest.approx(-60 + 70 - 5 + 10)
     assert hi == pytest.approx(90 + 40 - 25 + 25)
-    assert humeral_elevation(0.0, -1.0) == 0  # hanging
-    assert humeral_elevation(0.0, 0.0) == pytest.approx(90)  # horizontal, sideways
-    s30, c30 = np.sin(np.radians(30)), np.cos(np.radians(30))
-    assert humeral_elevation(-s30, -c30) == pytest.approx(-30)  # 30° behind the body
+    assert humeral_elevation(0.0, 0.0) == 0  # hanging
+    assert humeral_elevation(90.0, 0.0) == pytest.approx(90)  # horizontal, sideways
+    assert humeral_elevation(0.0, 120.0) == pytest.approx(120)  # flexed over the head
+    assert humeral_elevation(0.0, -30.0) == pytest.approx(-30)  # 30° of retroflexion
+    assert humeral_elevation(60.0, -60.0) == pytest.approx(-75.5225, abs=1e-4)
     assert girdle_length_ratio(0) == 1
     assert elevation_range(0) == (-14, 30) and protraction_range(0) == (-26, 30)
     assert girdle_length_ratio(100) == pytest.approx(-0.16 + 0.03 + 1)

@@ -11,8 +11,9 @@ import numpy as np
 import pytest
 
 from awsapp.engine import inverse, limits
-from awsapp.engine.forward import pose, pose_angles, pose_elevation
+from awsapp.engine.forward import arm_vectors, pose, pose_angles
 from awsapp.engine.grid import CANDIDATE
+from awsapp.engine.params import P_DH
 from awsapp.engine.rotations import rot_y, rot_z, shoulder_rotation
 from awsapp.engine.settings import Settings
 from awsapp.engine.sweep import sweep_points
@@ -63,19 +64,23 @@ def test_formulas_take_numpy_arrays():
 
 
 @pytest.mark.parametrize("order", ["RR*RA*RF", "RA*RF*RR"])
-def test_humeral_elevation_follows_the_humerus(order):
-    """Eq. A.4: |φ| = arccos(cos φA cos φF) in both orders; negative when the humerus points
-    backwards, which in the 2007 order is exactly φF < 0."""
+def test_humeral_elevation_is_eq_a4(order):
+    """Eq. A.4: φ = arccos(cos φA cos φF), negative when φF < 0; |φ| is the humerus' angle
+    from hanging in both orders (arccos(−u_z)), and in the 2007 order RA RF RR the sign is
+    also where the humerus points (u_y < 0)."""
     P = parameter_vector(arm("W_R0"), Settings(model="shoulder-complex", rotation_order=order))
     for a, f, r in RNG.uniform(-170, 170, (300, 3)):
         u = shoulder_rotation(a, f, r, order) @ [0, 0, -1]
-        phi = pose_elevation(P, a, f, r)
+        phi = limits.humeral_elevation(a, f)
         assert abs(phi) == pytest.approx(
             math.degrees(math.acos(math.cos(math.radians(a)) * math.cos(math.radians(f)))),
             abs=1e-7)
-        assert (phi < 0) == (u[1] < 0) or abs(phi) < 1e-9
-        if order == "RA*RF*RR" and abs(f) > 1e-6:
-            assert (phi < 0) == (f < 0)
+        assert abs(phi) == pytest.approx(math.degrees(math.acos(-u[2])), abs=1e-6)
+        assert (phi < 0) == (f < 0)
+        if order == "RA*RF*RR":
+            assert (phi < 0) == (u[1] < 0) or abs(u[1]) < 1e-9
+        hx, hy, hz, _, _, _ = arm_vectors(P, a, f, r, 0.0)
+        assert np.allclose(np.array([hx, hy, hz]) / P[P_DH], u)
 
 
 @pytest.mark.parametrize("model", ["shoulder-complex", "constant-girdle"])
@@ -87,7 +92,7 @@ def test_girdle_places_the_shoulder_as_eq_2_1(model):
     out = np.zeros(9)
     for a, f, r, ude, urp in np.column_stack([RNG.uniform(-10, 170, (200, 3)),
                                               RNG.random((200, 2))]):
-        phi = pose_elevation(P, a, f, r)
+        phi = limits.humeral_elevation(a, f)
         ratio, de, rp = paper_girdle(phi if model == "shoulder-complex" else 0.0)
         ratio = ratio if model == "shoulder-complex" else 1.0
         de_angle = de[0] + ude * (de[1] - de[0])

@@ -38,15 +38,13 @@ def table_2007():
 
 
 def test_defaults_reproduce_the_2007_table(table_2007):
-    """Each row within ±10 % of the published volume, the last within ±12 %.
+    """Each row within ±10 % of the published volume (+1.2 %, −7.1 %, −9.5 %).
 
-    The third row comes out 11 % low with the girdle's φ signed by where the humerus points
-    (README, "Reproducing the 2007 paper"); signing it by φF instead gives −9.5 %.
+    With φ signed by where the humerus points instead of by φF the third row comes out
+    11 % low (README, "Reproducing the 2007 paper").
     """
-    dev = {d: table_2007[d] / pub - 1 for d, (_, pub) in TABLE_1_2007.items()}
-    assert abs(dev["8.1.02"]) < 0.10
-    assert abs(dev["11.3.02"]) < 0.10
-    assert abs(dev["29.10.02"]) < 0.12
+    for date, (_, pub) in TABLE_1_2007.items():
+        assert abs(table_2007[date] / pub - 1) < 0.10, date
     # the treatment's progress: every visit larger than the one before, as published
     assert table_2007["8.1.02"] < table_2007["11.3.02"] < table_2007["29.10.02"]
 
@@ -94,3 +92,18 @@ def test_glenohumeral_centre_is_where_the_girdle_puts_it(side):
     rest = glenohumeral_centre(inputs, Settings(), 90.0, 0.0)  # no girdle: it stays
     assert rest == pytest.approx([(1 if side == "right" else -1) *
                                   inputs.segments.shoulder_girdle, 0, 0])
+
+
+def test_girdle_follows_abduction_and_flexion_only():
+    """Eq. A.4 with "φ >= 0 anteriorly and φ < 0 posteriorly": the sign is that of φF, so
+    retroflexion puts the girdle at −φ, and the rotation never moves it."""
+    inputs = arm("W_R0")
+    settings = Settings(model="shoulder-complex")
+    forward = glenohumeral_centre(inputs, settings, 30.0, 20.0)
+    back = glenohumeral_centre(inputs, settings, 30.0, -20.0)
+    phi = np.degrees(np.arccos(np.cos(np.radians(30.0)) * np.cos(np.radians(20.0))))
+    for centre, signed in ((forward, phi), (back, -phi)):
+        de, rp = np.mean(elevation_range(signed)), np.mean(protraction_range(signed))
+        d = inputs.segments.shoulder_girdle * girdle_length_ratio(signed)
+        assert centre == pytest.approx(rot_y(de) @ rot_z(-rp) @ [-d, 0, 0])
+    assert forward[1] > back[1]  # protraction grows with φ (eq. A.7)

@@ -3,7 +3,7 @@ through the body.
 
 rW = Rde Rrp T rSG + R (rH + REF rF) (2007 eq. 2.1; the simplified model has no girdle,
 2004 eq. 12 with the forearm inside the shoulder rotation). The girdle takes its position
-from the humeral elevation φ of the humerus' direction (eq. A.4, `limits.humeral_elevation`).
+from the humeral elevation φ of the angles A, F (eq. A.4, `limits.humeral_elevation`).
 
 `pose` addresses a configuration by normalised coordinates u in [0, 1]^6 (A, F, R, E and the
 two girdle angles as shares of their ranges), which map onto the coupled joint-limit
@@ -70,18 +70,11 @@ def arm_vectors(P, a, f, r, e):
     return hx, hy, hz, vx, vy, vz
 
 
-@njit(nogil=True, cache=True)
-def pose_elevation(P, a, f, r):
-    """The signed humeral elevation φ (eq. A.4, degrees) of the humerus at angles (a, f, r)."""
-    hx, hy, hz, _, _, _ = arm_vectors(P, a, f, r, 0.0)
-    return humeral_elevation(hy / P[P_DH], hz / P[P_DH])
-
-
 @njit(nogil=True, cache=True, inline="always")
 def _place(P, a, f, r, e, ude, urp, out):
     """Shoulder, elbow and wrist (9 floats, cm, left arm) of the pose with these angles."""
     hx, hy, hz, vx, vy, vz = arm_vectors(P, a, f, r, e)
-    sx, sy, sz = girdle_shoulder(P, humeral_elevation(hy / P[P_DH], hz / P[P_DH]), ude, urp)
+    sx, sy, sz = girdle_shoulder(P, humeral_elevation(a, f), ude, urp)
     out[0], out[1], out[2] = sx, sy, sz
     out[3], out[4], out[5] = sx + hx, sy + hy, sz + hz
     out[6], out[7], out[8] = sx + vx, sy + vy, sz + vz

@@ -2,18 +2,23 @@
 
 In the 2007 model read as "one girdle position per humeral orientation", the girdle takes
 fixed shares (u_de, u_rp) of its ranges (eqs. A.6-A.7) at the humeral elevation φ, and its
-length follows eq. A.5. With u = Q (0, 0, -1) the humerus direction, φ = arccos(-u_z),
-negative when u_y < 0 (behind the frontal plane; in the order RA RF RR this is the paper's
-φF >= 0 rule). So the glenohumeral centre S depends on φ alone, and the elbow
-E(u) = S(φ) + dH u does not depend on the rotation about the humerus.
+length follows eq. A.5. φ = arccos(cos φA cos φF) (eq. A.4), negative when φF < 0; its size
+is arccos(-u_z) of the humerus direction u = Q (0, 0, -1) in either rotation order, its sign
+that of the flexion angle. So for a sign hypothesis s = ±1 the glenohumeral centre S
+depends on |φ| alone, and the elbow E(u) = S(s|φ|) + dH u does not depend on the rotation
+about the humerus; the hypothesis holds for a pose when the Euler decomposition of its
+humeral frame (in the model's rotation order) gives a flexion F of sign s (F >= 0 for
+s = +1, F < 0 for s = -1), which `inverse._euler_slack` checks per branch: its slack is
+min'd with s·F, so a branch of the wrong sign cannot make the point reachable.
 
 A wrist point W is reachable when some u puts E at distance dF from W and the humeral frame
-the forearm direction then needs lies within the coupled limits, clear of the body. The
-construction is exact in φ: for a given signed φ the shoulder is fixed, so u must lie both
-on the horizontal circle u_z = -cos φ and on the cone about W - S(φ) whose half-angle the
-triangle (dH, dF, |W - S|) fixes. Two circles on the unit sphere meet in at most two points,
-in closed form. Where they meet, D(φ) = m sin φ - |k| >= 0 (below); D is scanned over
-φ in [0°, 180°] for each sign branch and its roots are found by regula falsi, giving bands
+the forearm direction then needs lies within the coupled limits, with a flexion of the
+hypothesised sign, clear of the body. The construction is exact in φ: for a given sign and
+|φ| the shoulder is fixed, so u must lie both on the horizontal circle u_z = -cos φ and on
+the cone about W - S(φ) whose half-angle the triangle (dH, dF, |W - S|) fixes. Two circles
+on the unit sphere meet in at most two points, in closed form. Where they meet,
+D(φ) = m sin φ - |k| >= 0 (below); D is scanned over φ in [0°, 180°] for each sign
+hypothesis and its roots are found by regula falsi, giving bands
 [φa, φb]. Each band's solutions form a closed curve, walked by τ in [0, 2π) with
 φ = φa + (φb - φa)(1 - cos τ)/2 and the two intersection points on either half, so the
 folds at the band's ends are passed at finite speed. The walk takes smaller steps where
@@ -44,7 +49,7 @@ TAU_STEP = 2.0 * math.pi / 36  # the walk's step along a band, far from gimbal l
 LOCK_FLOOR = 0.02  # the step shrinks with cos(middle Euler angle), down to this share
 GOLDEN_STEPS = 18  # golden-section steps per refined local maximum
 PROBES = 4  # spread samples tried on each band before the walk
-MAX_BANDS = 8  # bands of φ per sign branch (one or two in practice)
+MAX_BANDS = 8  # bands of φ per sign hypothesis (one or two in practice)
 MAX_SAMPLES = 2048  # the walk's samples along one band (36 far from gimbal lock)
 HOPELESS_CM = 12.0  # a best sample this far outside cannot be lifted to >= 0 by refining
 
@@ -80,8 +85,9 @@ def _circles(P, x, y, z, ude, urp, sign, phi):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
-    """Margin (cm) of the pose with shoulder S and humerus direction u reaching W.
+def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, sign):
+    """Margin (cm) of the pose with shoulder S and humerus direction u reaching W, with a
+    flexion angle of the girdle hypothesis' sign (±1).
 
     Also returns the cosine of the middle Euler angle (small near gimbal lock). A pose
     whose joint margin is already below -HOPELESS_CM skips the body test, which could only
@@ -105,7 +111,7 @@ def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
         yx, yy, yz = (wx + sin_e * ux) / ce, (wy + sin_e * uy) / ce, (wz + sin_e * uz) / ce
         zx, zy, zz = -ux, -uy, -uz
         xx, xy, xz = yy * zz - yz * zy, yz * zx - yx * zz, yx * zy - yy * zx
-        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e)
+        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e, sign)
         if s > best:
             best = s
         # the sine of the middle Euler angle: A in RR RA RF, F in RA RF RR
@@ -119,20 +125,15 @@ def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz):
 
 @njit(nogil=True, cache=True, inline="always")
 def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
-    """Margin (cm) and lock cosine at parameter τ on the band [pa, pb] of one sign branch."""
+    """Margin (cm) and lock cosine at parameter τ on the band [pa, pb] of one sign
+    hypothesis."""
     phi = pa + (pb - pa) * 0.5 * (1.0 - math.cos(tau))
     _, sx, sy, sz, b0, cosb = _circles(P, x, y, z, ude, urp, sign, phi)
     half = math.acos(cosb)
     beta = b0 + half if math.sin(tau) >= 0.0 else b0 - half
     sp = math.sin(phi * DEG)
     ux, uy, uz = sp * math.cos(beta), sp * math.sin(beta), -math.cos(phi * DEG)
-    # the sign branch holds only on its side of the frontal plane (φ < 0 iff u_y < 0);
-    # far on the wrong side the pose's own margin cannot matter
-    side = sign * uy * P[P_DH]
-    if side < -HOPELESS_CM:
-        return side, 1.0
-    g, c = _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz)
-    return min(g, side), c
+    return _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, sign)
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -293,7 +294,7 @@ def girdle_margin(P, G, x, y, z):
     best = -1e18
     for j in range(int(G[G_COUNT])):
         ude, urp = G[G_PAIRS + 2 * j], G[G_PAIRS + 2 * j + 1]
-        first = 1.0 if y >= 0.0 else -1.0  # the humerus most likely points to W's side
+        first = 1.0 if y >= 0.0 else -1.0  # a point in front: most likely through flexion
         for sign in (first, -first):
             n = _bands(P, x, y, z, ude, urp, sign, bands)
             if n == 0:  # no pose puts the elbow a forearm from W: count it a forearm short

@@ -72,8 +72,13 @@ def _norm180(a):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e):
-    """Best limit slack over the two Euler decompositions of the humeral frame Q."""
+def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e, fsign):
+    """Best limit slack (degrees) over the two Euler decompositions of the humeral frame Q.
+
+    fsign = +1 or -1 also requires the decomposition's flexion F to have that sign (F >= 0,
+    F < 0): the slack is min'd with fsign·F, so a branch of the wrong sign cannot count as
+    reachable (the shoulder complex's girdle hypothesis, `girdle_reach`). 0: any sign.
+    """
     best = -1e9
     if P[P_ORDER] == ORDER_RR_RA_RF:  # Q = Rz(R) Ry(A) Rx(F)
         a1 = -math.asin(min(1.0, max(-1.0, q20))) / DEG
@@ -84,6 +89,8 @@ def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e):
             f = math.atan2(sign * q21, sign * q22) / DEG
             r = math.atan2(sign * q10, sign * q00) / DEG
             s = _angle_slack(P, a, f, r, e)
+            if fsign != 0.0:
+                s = min(s, fsign * f)
             if s > best:
                 best = s
     else:  # Q = Ry(A) Rx(F) Rz(R)
@@ -95,6 +102,8 @@ def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e):
             a = math.atan2(sign * q02, sign * q22) / DEG
             r = math.atan2(sign * q10, sign * q11) / DEG
             s = _angle_slack(P, a, f, r, e)
+            if fsign != 0.0:
+                s = min(s, fsign * f)
             if s > best:
                 best = s
     return best
@@ -177,7 +186,7 @@ def _margin_psi(P, x, y, z, geo, psi):
         yx, yy, yz = (wx + sin_e * ux) / ce, (wy + sin_e * uy) / ce, (wz + sin_e * uz) / ce
         zx, zy, zz = -ux, -uy, -uz
         xx, xy, xz = yy * zz - yz * zy, yz * zx - yx * zz, yx * zy - yy * zx
-        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e)
+        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e, 0.0)
         if s > best:
             best = s
     g = best * DEG * df

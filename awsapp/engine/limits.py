@@ -44,17 +44,19 @@ def rotation_range(r_min, r_max, a, f):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def humeral_elevation(uy, uz):
-    """Eq. A.4: the humerus' elevation φ (degrees) from its unit direction u (shoulder to
-    elbow), φ = arccos(−u_z), positive anteriorly (u_y >= 0) and negative posteriorly.
+def humeral_elevation(a, f):
+    """Eq. A.4: the humeral elevation φ = arccos(cos φA cos φF) (degrees) at abduction a and
+    flexion f, with "φ >= 0 anteriorly and φ < 0 posteriorly": φ >= 0 when φF >= 0
+    (elevation through flexion), φ < 0 through retroflexion.
 
-    In the 2007 order R = RA RF RR, u = (−sin φA cos φF, sin φF, −cos φA cos φF), so this is
-    the printed arccos(cos φA cos φF) with φ >= 0 exactly when φF >= 0; in the 2004 order the
-    same definition makes the girdle depend on where the humerus points, not on how its
-    angles were composed.
+    |φ| is the humerus' angle from hanging, arccos(−u_z) of its direction u in either
+    rotation order; the sign follows the flexion angle, not where the humerus points, so
+    the girdle is a function of the outer angles φA, φF alone (never of φR). In the printed
+    order RA RF RR the two coincide (u_y = sin φF); in RR RA RF they differ.
     """
-    phi = math.acos(min(1.0, max(-1.0, -uz))) * (180.0 / math.pi)
-    return phi if uy >= 0.0 else -phi
+    c = math.cos(a * (math.pi / 180.0)) * math.cos(f * (math.pi / 180.0))
+    phi = math.acos(min(1.0, max(-1.0, c))) * (180.0 / math.pi)
+    return phi if f >= 0.0 else -phi
 
 
 @njit(nogil=True, cache=True, inline="always")

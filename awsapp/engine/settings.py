@@ -23,8 +23,9 @@ internal/external rotation turns about the humerus' own axis."""
 
 GIRDLE_MODES = ("middle", "sweep", "extremes")
 """Which girdle positions (eqs. A.6-A.7) the sweep visits for each humeral orientation.
-middle: one, the middle of both ranges at the humerus' elevation φ: the 2007 paper's four
-nested loops, in which φ determines the girdle (section 2.2); the shoulder complex's default.
+middle: one, the middle of both ranges at the humeral elevation φ (eq. A.4, signed by φF):
+the 2007 paper's four nested loops, in which φ determines the girdle (section 2.2); the
+shoulder complex's default.
 sweep: both girdle angles swept over their ranges (the redundancy the paper mentions; with
 constant ranges Lenarčič & Umek's constant girdle, the constant-girdle model's default).
 extremes: only the four corners of the ranges. Ignored by models without a girdle."""

@@ -5,8 +5,9 @@ resolution, endpoints included (2004 section 3; 2007 section 2.2: "four nested l
 three for the humerus, the last for the elbow). Trigonometry is hoisted to the loop that owns
 each angle, so the inner (elbow) loop is a 3x3 product and a collision test of the forearm.
 For each humeral orientation the girdle takes the positions in `girdle_u` (one for the
-shoulder complex as the 2007 paper reads, where φ determines it); no point array is ever
-materialised. Hits are recorded on a fine grid once; coarser levels pool them (grid.py).
+shoulder complex as the 2007 paper reads, where φ of eq. A.4, a function of A and F alone,
+determines it); no point array is ever materialised. Hits are recorded on a fine grid once;
+coarser levels pool them (grid.py).
 """
 
 from __future__ import annotations
@@ -96,6 +97,7 @@ def sweep_points(P, a_lo, a_hi, n_a, step, girdle_u, origin, h, grid, out, strid
                 continue
             n_r = max(1, int(math.ceil(r_w / step - 1e-9)))
             sf, cf = math.sin(f * DEG), math.cos(f * DEG)
+            phi = humeral_elevation(a, f)  # eq. A.4: the girdle follows A and F only
             for kr in range(n_r + 1):
                 r = r_lo + r_w * kr / n_r
                 sr, cr = math.sin(r * DEG), math.cos(r * DEG)
@@ -114,7 +116,6 @@ def sweep_points(P, a_lo, a_hi, n_a, step, girdle_u, origin, h, grid, out, strid
                     q2x = sa * cf
                     q2y = -sf
                     q2z = ca * cf
-                phi = humeral_elevation(-q2y, -q2z)  # the humerus points along -Q ez
                 for g in range(girdle_u.shape[0]):
                     if girdle:
                         sx, sy, sz = girdle_shoulder(P, phi, girdle_u[g, 0], girdle_u[g, 1])

@@ -14,9 +14,9 @@ import math
 import numpy as np
 import pyvista as pv
 
-from awsapp.engine.forward import pose, pose_elevation
+from awsapp.engine.forward import pose
 from awsapp.engine.inputs import ArmInputs
-from awsapp.engine.limits import flexion_limits, girdle_ranges, rotation_limits
+from awsapp.engine.limits import flexion_limits, girdle_ranges, humeral_elevation, rotation_limits
 from awsapp.engine.settings import BodySettings, Settings
 from awsapp.engine.volume import parameter_vector
 
@@ -62,7 +62,7 @@ def pose_u(inputs: ArmInputs, settings: Settings, angles: dict | None = None) ->
     f = _clamp(ang["F"], f_lo, f_hi)
     r_lo, r_hi = rotation_limits(P, a, f)
     r = _clamp(ang["R"], r_lo, r_hi)
-    de_lo, de_hi, rp_lo, rp_hi, _ = girdle_ranges(P, pose_elevation(P, a, f, r))
+    de_lo, de_hi, rp_lo, rp_hi, _ = girdle_ranges(P, humeral_elevation(a, f))
     u = [_unit(a, lim.Am, lim.AM), _unit(f, f_lo, f_hi), _unit(r, r_lo, r_hi),
          _unit(ang["EF"], lim.EFm, lim.EFM),
          0.5 if ang["de"] is None else _unit(ang["de"], de_lo, de_hi),
