@@ -39,10 +39,9 @@ import math
 import numpy as np
 from numba import njit
 
-from .collision import body_clearance
-from .inverse import _euler_slack
+from .inverse import pose_margin
 from .limits import girdle_shoulder
-from .params import DEG, ORDER_RR_RA_RF, P_BODY, P_DF, P_DH, P_DSG, P_EM, P_ORDER
+from .params import DEG, P_DF, P_DH, P_DSG
 
 PHI_STEPS = 36  # D(φ) is sampled every 5° of humeral elevation
 TAU_STEP = 2.0 * math.pi / 36  # the walk's step along a band, far from gimbal lock
@@ -85,45 +84,6 @@ def _circles(P, x, y, z, ude, urp, sign, phi):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, sign):
-    """Margin (cm) of the pose with shoulder S and humerus direction u reaching W, with a
-    flexion angle of the girdle hypothesis' sign (±1).
-
-    Also returns the cosine of the middle Euler angle (small near gimbal lock). A pose
-    whose joint margin is already below -HOPELESS_CM skips the body test, which could only
-    lower it.
-    """
-    dh, df = P[P_DH], P[P_DF]
-    ex, ey, ez = sx + dh * ux, sy + dh * uy, sz + dh * uz
-    wx, wy, wz = (x - ex) / df, (y - ey) / df, (z - ez) / df
-    sin_e = min(1.0, max(-1.0, -(ux * wx + uy * wy + uz * wz)))
-    e1 = math.asin(sin_e) / DEG
-    best = -1e9
-    lock = 0.0
-    for branch in range(2):
-        e = e1 if branch == 0 else -180.0 - e1
-        if branch == 1 and P[P_EM] >= -90.0:
-            break
-        ce = math.cos(e * DEG)
-        if abs(ce) < 1e-9:
-            ce = 1e-9
-        # humeral frame columns: Q ez = -u, Q ey = (w + sinE u) / cosE, Q ex = ey x ez
-        yx, yy, yz = (wx + sin_e * ux) / ce, (wy + sin_e * uy) / ce, (wz + sin_e * uz) / ce
-        zx, zy, zz = -ux, -uy, -uz
-        xx, xy, xz = yy * zz - yz * zy, yz * zx - yx * zz, yx * zy - yy * zx
-        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e, sign)
-        if s > best:
-            best = s
-        # the sine of the middle Euler angle: A in RR RA RF, F in RA RF RR
-        lock = max(lock, abs(xz) if P[P_ORDER] == ORDER_RR_RA_RF else abs(zy))
-    g = best * DEG * df
-    if P[P_BODY] != 0.0 and g > -HOPELESS_CM:
-        g = min(g, body_clearance(P, sx, sy, sz, ex, ey, ez))
-        g = min(g, body_clearance(P, ex, ey, ez, x, y, z))
-    return g, math.sqrt(max(0.0, 1.0 - lock * lock))
-
-
-@njit(nogil=True, cache=True, inline="always")
 def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
     """Margin (cm) and lock cosine at parameter τ on the band [pa, pb] of one sign
     hypothesis."""
@@ -133,7 +93,7 @@ def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
     beta = b0 + half if math.sin(tau) >= 0.0 else b0 - half
     sp = math.sin(phi * DEG)
     ux, uy, uz = sp * math.cos(beta), sp * math.sin(beta), -math.cos(phi * DEG)
-    return _pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, sign)
+    return pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, sign, HOPELESS_CM)
 
 
 @njit(nogil=True, cache=True, inline="always")

@@ -158,23 +158,24 @@ def _margin_r(P, x, y, z, sin_e, r):
     return best * DEG * df
 
 
-@njit(nogil=True, cache=True)
-def _margin_psi(P, x, y, z, geo, psi):
-    """g(psi): margin in cm of the pose with the elbow at angle psi on its circle."""
-    cosal, sinal, dx, dy, dz = geo[0], geo[1], geo[2], geo[3], geo[4]
-    px, py, pz, qx, qy, qz = geo[5], geo[6], geo[7], geo[8], geo[9], geo[10]
+@njit(nogil=True, cache=True, inline="always")
+def pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, fsign, hopeless):
+    """Margin (cm) of the pose with shoulder S and humerus direction u whose wrist is at W:
+    the forearm direction fixes the elbow angle (two branches) and the humeral frame, whose
+    Euler angles are held to the coupled limits (with a flexion of sign fsign, 0: any), and
+    both segments to the body.
+
+    Also returns the cosine of the middle Euler angle (small near gimbal lock). A pose whose
+    joint margin is already below -hopeless skips the body test, which could only lower it.
+    Shared by the fixed shoulder (`_margin_psi`) and the girdle's shoulder (girdle_reach).
+    """
     dh, df = P[P_DH], P[P_DF]
-    sx = -P[P_DSG]
-    cp, sp = math.cos(psi), math.sin(psi)
-    ux = cosal * dx + sinal * (cp * px + sp * qx)
-    uy = cosal * dy + sinal * (cp * py + sp * qy)
-    uz = cosal * dz + sinal * (cp * pz + sp * qz)
-    ex, ey, ez = sx + dh * ux, dh * uy, dh * uz
+    ex, ey, ez = sx + dh * ux, sy + dh * uy, sz + dh * uz
     wx, wy, wz = (x - ex) / df, (y - ey) / df, (z - ez) / df
-    sin_e = -(ux * wx + uy * wy + uz * wz)
-    sin_e = min(1.0, max(-1.0, sin_e))
+    sin_e = min(1.0, max(-1.0, -(ux * wx + uy * wy + uz * wz)))
     e1 = math.asin(sin_e) / DEG
     best = -1e9
+    lock = 0.0
     for branch in range(2):
         e = e1 if branch == 0 else -180.0 - e1
         if branch == 1 and P[P_EM] >= -90.0:
@@ -186,14 +187,28 @@ def _margin_psi(P, x, y, z, geo, psi):
         yx, yy, yz = (wx + sin_e * ux) / ce, (wy + sin_e * uy) / ce, (wz + sin_e * uz) / ce
         zx, zy, zz = -ux, -uy, -uz
         xx, xy, xz = yy * zz - yz * zy, yz * zx - yx * zz, yx * zy - yy * zx
-        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e, 0.0)
+        s = _euler_slack(P, xx, yx, zx, xy, yy, zy, xz, yz, zz, e, fsign)
         if s > best:
             best = s
+        # the sine of the middle Euler angle: A in RR RA RF, F in RA RF RR
+        lock = max(lock, abs(xz) if P[P_ORDER] == ORDER_RR_RA_RF else abs(zy))
     g = best * DEG * df
-    if P[P_BODY] != 0.0 and g > -1e8:
-        g = min(g, body_clearance(P, sx, 0.0, 0.0, ex, ey, ez))
+    if P[P_BODY] != 0.0 and g > -hopeless:
+        g = min(g, body_clearance(P, sx, sy, sz, ex, ey, ez))
         g = min(g, body_clearance(P, ex, ey, ez, x, y, z))
-    return g
+    return g, math.sqrt(max(0.0, 1.0 - lock * lock))
+
+
+@njit(nogil=True, cache=True)
+def _margin_psi(P, x, y, z, geo, psi):
+    """g(psi): margin in cm of the pose with the elbow at angle psi on its circle."""
+    cosal, sinal, dx, dy, dz = geo[0], geo[1], geo[2], geo[3], geo[4]
+    px, py, pz, qx, qy, qz = geo[5], geo[6], geo[7], geo[8], geo[9], geo[10]
+    cp, sp = math.cos(psi), math.sin(psi)
+    ux = cosal * dx + sinal * (cp * px + sp * qx)
+    uy = cosal * dy + sinal * (cp * py + sp * qy)
+    uz = cosal * dz + sinal * (cp * pz + sp * qz)
+    return pose_margin(P, x, y, z, -P[P_DSG], 0.0, 0.0, ux, uy, uz, 0.0, 1e8)[0]
 
 
 @njit(nogil=True, cache=True, inline="always")
