@@ -64,10 +64,11 @@ class ComparisonBox(QWidget):
         if self.keys() == (row, ref):
             return
         for combo, key in ((self.row_pick, row), (self.ref_pick, ref)):
-            combo.blockSignals(True)
-            combo.setCurrentIndex(max(combo.findData(key), 0) if combo.findData(key) >= 0
-                                  else combo.currentIndex())
-            combo.blockSignals(False)
+            index = combo.findData(key)
+            if index >= 0:
+                combo.blockSignals(True)
+                combo.setCurrentIndex(index)
+                combo.blockSignals(False)
         self.picked.emit()
 
     def keys(self) -> tuple[str, str]:

@@ -166,9 +166,6 @@ class ElidedLabel(QLabel):
         self.style().drawItemText(painter, rect, int(self.alignment()), self.palette(),
                                   self.isEnabled(), elided, self.foregroundRole())
 
-    def is_elided(self) -> bool:
-        return self.fontMetrics().horizontalAdvance(self.text()) > self.contentsRect().width()
-
 
 class ResultLabel(ElidedLabel):
     """A result cell: current, out of date (grey, struck through), an error, or empty.

@@ -131,8 +131,8 @@ class MainWindow(QMainWindow):
                 edit.installEventFilter(self._enter_moves_on)
 
     def _birth_date_done(self) -> None:
-        """No visit may be before the birth date: each visit date is checked against it."""
-        self.header.birth_date.check()
+        """No visit may be before the birth date: each visit date is checked against it
+        (the birth date has read its own text when it was left or picked)."""
         self.table.set_birth(self.header.birth_date.value())
 
     def _show_title(self) -> None:
@@ -443,11 +443,15 @@ class MainWindow(QMainWindow):
     def _user_picked(self, *_args) -> None:
         """The therapist chose rows or a comparison: that choice is kept with the patient,
         and the sheet no longer leads until "Follow the sheet" is ticked again."""
-        self.patient.view_choice = {"rows": self.controls.selected(),
-                                    "compare": list(self.comparison.keys())}
+        self._keep_view_choice()
         self.controls.set_following(False)
         self._dirty = True
         self.autosave()
+
+    def _keep_view_choice(self) -> None:
+        """The rows drawn and compared now become the patient's own choice."""
+        self.patient.view_choice = {"rows": self.controls.selected(),
+                                    "compare": list(self.comparison.keys())}
 
     def _follow_toggled(self, following: bool) -> None:
         if following:
@@ -675,8 +679,7 @@ class MainWindow(QMainWindow):
         shown = set(self.controls.selected())
         if old in shown:
             self.controls.check_only((shown - {old}) | {new})
-        self.patient.view_choice = {"rows": self.controls.selected(),
-                                    "compare": list(self.comparison.keys())}
+        self._keep_view_choice()
 
     def _row_keys(self) -> list[str]:
         """Every row in sheet order, the normal arm last."""
@@ -872,7 +875,8 @@ class MainWindow(QMainWindow):
             getattr(w, setters[kind])(value)
             w.blockSignals(False)
             w.setEnabled(enabled)
-        self._birth_date_done()  # the dates' messages, in the new language
+        self.header.birth_date.check()  # the dates' messages, in the new language
+        self._birth_date_done()
 
     def _teardown(self) -> None:
         """Stop the workers and drop the widgets and actions before a rebuild."""

@@ -22,6 +22,7 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QTimer, Signal
 from awsapp.engine.inputs import ArmInputs, InputError, parse_sheet
 from awsapp.engine.normative import normative_row_inputs
 from awsapp.engine.settings import Settings
+from awsapp.engine.volume import has_girdle
 from awsapp.records.patient import ROM_FIELDS
 
 from .i18n import field_messages, localized, number, sheet_label
@@ -315,7 +316,7 @@ class RowResults(QObject):
                         seconds=number(res.elapsed_s, ".2f"))
         conventions = self.tr("rotation R = {order}").format(order=st.rotation_order.replace(
             "*", " "))
-        if st.model in ("shoulder-complex", "constant-girdle"):
+        if has_girdle(st):
             conventions += "; " + self.tr("girdle {girdle}; counting {counting}").format(
                 girdle=st.girdle, counting=st.counting)
         return f"{tip}\n{conventions}"

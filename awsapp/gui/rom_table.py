@@ -255,7 +255,7 @@ class RomTable(QWidget):
         self._visit_layout.insertWidget(len(self.visits), row)
         self.visits.append(row)
         self._fit_scroll()
-        self._chain_tabs()
+        self.focus_chain_changed.emit()
         self.rows_changed.emit()
         return row
 
@@ -274,9 +274,6 @@ class RomTable(QWidget):
         row_h = self.visits[0].sizeHint().height()
         shown = min(len(self.visits), SHEET_ROWS)
         self.scroll.setFixedHeight(row_h * shown + 2)
-
-    def _chain_tabs(self) -> None:
-        self.focus_chain_changed.emit()
 
     def focus_chain(self) -> list[QWidget]:
         """Every cell in sheet order: row 1 date .. RoM, row 2 .., the healthy row."""
