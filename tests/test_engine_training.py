@@ -7,7 +7,8 @@ from functools import partial
 import pytest
 
 from awsapp.engine.inputs import ANGLE_FIELDS
-from awsapp.engine.training import LABELS, training_gains
+from awsapp.engine.settings import Settings
+from awsapp.engine.training import LABELS, estimate_settings, training_gains
 from awsapp.engine.volume import Cancelled
 from awsapp.engine.workspace import compute
 from tests.helpers import arm
@@ -124,3 +125,42 @@ def test_cancel_from_progress_raises_cancelled():
 
     with pytest.raises(Cancelled):
         training_gains(arm("W_L2"), progress=progress, cancel=stop, compute_fn=UNCACHED)
+
+
+def test_first_estimates_come_before_the_converged_gains_and_change_nothing_final(visit1):
+    """The papers' procedure first (every line marked, the same top limit as the converged
+    ranking for the demo's first visit), then one ranking per converged variant, the top
+    estimates refined first; the final answer is the one computed without partial answers,
+    and the visit's own result can be given instead of computed again."""
+    rankings, calls = [], []
+
+    def counting(inputs, settings, progress=None, cancel=None):
+        calls.append(settings.method)
+        return UNCACHED(inputs, settings, progress=progress, cancel=cancel)
+
+    base = UNCACHED(arm("W_L1"), Settings())
+    final = training_gains(arm("W_L1"), compute_fn=counting, base=base,
+                           on_partial=rankings.append)
+    assert final == visit1[0]
+    assert calls == ["paper"] * 9 + ["adaptive"] * 8  # the visit itself was given
+    first = rankings[0]
+    assert all(g.estimate for g in first)
+    assert first[0].field == final[0].field == "retroflexion"
+    assert all(g.text.startswith("≈ ") for g in first)
+    assert abs(first[0].gain_dm3 - final[0].gain_dm3) < 5
+    # one ranking per converged variant but the last (the final answer is the return value)
+    assert len(rankings) == 1 + 7
+    refined_first = next(g.field for g in rankings[1] if not g.estimate and
+                         g.to_deg > g.from_deg)
+    assert refined_first in {first[0].field, first[1].field}  # two computed at a time
+    converged = [sum(not g.estimate for g in r if g.to_deg > g.from_deg) for r in rankings]
+    assert converged == list(range(8))
+    assert not any(g.estimate for g in final)
+
+
+def test_estimate_settings_are_the_papers_procedure_with_the_model_kept():
+    settings = Settings(model="shoulder-complex", rel_error=0.01, resolution_deg=2.0)
+    rough = estimate_settings(settings)
+    assert (rough.method, rough.resolution_deg, rough.rel_error) == ("paper", 5.0, 0.10)
+    assert (rough.model, rough.rotation_order, rough.girdle) == \
+        ("shoulder-complex", settings.rotation_order, settings.girdle)

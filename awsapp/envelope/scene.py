@@ -5,8 +5,10 @@ meshes with label, colour and opacity, plus the body, the points, the raw cubes,
 shoulder complex and the daily-living targets (envelope.targets) on request.
 `build(scene)` makes all meshes (pure, safe in a worker thread); `populate(plotter, scene,
 built)` adds the actors to a QtInteractor or an off-screen Plotter in the GUI thread.
-Transparent envelopes need depth peeling so the inner ones stay visible; colours are
-Okabe-Ito (distinguishable with the common colour-vision deficiencies).
+Transparent envelopes are drawn with depth peeling (exact, for pictures and reports) or, in an
+interactive view, with blended order-independent translucency (one pass; see Scene.peels) so
+the inner ones stay visible; colours are Okabe-Ito (distinguishable with the common
+colour-vision deficiencies).
 """
 
 from __future__ import annotations
@@ -63,7 +65,12 @@ class Scene:
     background: str = "white"
     legend: bool = True
     targets: Targets | None = None  # daily-living target markers for one row
-    peels: int = 10  # depth-peeling passes: nested translucent shells drawn in true order
+    peels: int = 10
+    """Depth-peeling passes: nested translucent shells drawn in their true order. 0: VTK's
+    weighted blended order-independent translucency instead, one pass and an approximate
+    order: the window's view, where a render holds the GUI thread (with Mesa's software
+    renderer a 10-peel render of the demo took 290 ms, a blended one 43 ms; the pictures
+    differ by 1 % RMS, README "Typing without hitches")."""
 
     def first_result(self):
         return next((lay.result for lay in self.layers if lay.result is not None), None)
@@ -152,7 +159,11 @@ def _populate(plotter, scene: Scene, built: Built) -> None:
     # surface at all), nor with VTK's SSAA pass (translucent layers come out unsorted);
     # render_png smooths edges by rendering at twice the size and scaling down.
     plotter.ren_win.SetMultiSamples(0)
-    plotter.enable_depth_peeling(number_of_peels=scene.peels, occlusion_ratio=0.0)
+    if scene.peels > 0:
+        plotter.enable_depth_peeling(number_of_peels=scene.peels, occlusion_ratio=0.0)
+    else:
+        plotter.disable_depth_peeling()
+        plotter.renderer.SetUseOIT(True)
     for name, mesh in built.body.items():
         plotter.add_mesh(mesh, color=BODY_COLOUR, smooth_shading=True, split_sharp_edges=True,
                          specular=0.2, name=f"body-{name}")
@@ -318,15 +329,23 @@ def set_view(plotter, name: str, side: str = "left", zoom: float = 1.0) -> None:
     reset_camera fits the bounding box's sphere, which for these round shapes leaves a wide
     margin (the box's diagonal is about 1.7 times the workspace's width); an interactive
     view may zoom in (the user can zoom out again), a report image keeps everything.
+    Nothing is rendered here (pyvista would render after the camera moves and again after
+    the fit): the caller renders once.
     """
     direction, up = _view_direction(name, side)
     bounds = np.array(plotter.bounds).reshape(3, 2)
     focus = bounds.mean(axis=1)
     distance = max(float(np.linalg.norm(bounds[:, 1] - bounds[:, 0])), 1.0) * 2
-    plotter.camera_position = [tuple(focus + distance * direction), tuple(focus), tuple(up)]
-    plotter.reset_camera()
-    if zoom != 1.0:
-        plotter.camera.zoom(zoom)
+    suppressed = plotter.suppress_rendering
+    plotter.suppress_rendering = True
+    try:
+        plotter.camera_position = [tuple(focus + distance * direction), tuple(focus),
+                                   tuple(up)]
+        plotter.reset_camera()
+        if zoom != 1.0:
+            plotter.camera.zoom(zoom)
+    finally:
+        plotter.suppress_rendering = suppressed
 
 
 def render_png(scene: Scene, path, size: tuple[int, int] = (800, 600),

@@ -3,9 +3,10 @@
 The view is a pyvistaqt QtInteractor embedded in the window. The envelopes are meshed in
 the row workers (jobs.compute_row), the rest of a scene (body, shoulder complex, the
 daily-living target markers with their reachability test) by
-`awsapp.envelope.scene.build` in the view's own worker; only `scene.populate` and the
-camera run on the GUI thread, the only thread that touches VTK. A newer wish replaces an
-older one, so a burst of changes gives one drawing.
+`awsapp.envelope.scene.build` in the view's own worker; only `scene.populate`, the camera
+and the one render run on the GUI thread, the only thread that touches VTK, each in its own
+turn of the event loop, so a key pressed meanwhile waits for one of them, never for all.
+A newer wish replaces an older one, so a burst of changes gives one drawing.
 """
 
 from __future__ import annotations
@@ -50,6 +51,10 @@ POSE_TEXT = {"arm down": QT_TRANSLATE_NOOP("GraphicsControls", "arm down"),
 
 VIEW_ZOOM = 1.3
 """The interactive view starts closer than a fit of the bounding box (see set_view)."""
+VIEW_PEELS = 0
+"""The window's envelopes use blended order-independent translucency (Scene.peels = 0): one
+pass instead of depth peeling's ten, which held the GUI thread for a frame's worth of time
+several times over with a software renderer. Reports and PNGs keep exact depth peeling."""
 
 
 class GraphicsControls(QWidget):
@@ -225,6 +230,7 @@ class ViewPanel(QWidget):
         self._runner = Lane(self, max_threads=1)
         self._shown = None  # (scene, built) on the screen now
         self._ready = None  # a built scene waiting for the keys to pause
+        self._unrendered = False  # populated, its render comes in the next turn
         self._quiet = QTimer(self, singleShot=True)
         self._quiet.timeout.connect(self._draw_ready)
         self._runner.finished.connect(self._on_built)
@@ -268,7 +274,7 @@ class ViewPanel(QWidget):
             layers=scene_layers, legend=False, show_body=options["body"],
             show_points=options["points"],
             show_cubes=raw, show_shoulder_complex=options["shoulder_complex"],
-            pose=options.get("pose"), height_cm=height_cm,
+            pose=options.get("pose"), height_cm=height_cm, peels=VIEW_PEELS,
             targets=self._targets(layers, height_cm, side, targets_key)
             if options.get("targets") else None)
         if self._shown is not None and self._wanted is None and \
@@ -322,10 +328,17 @@ class ViewPanel(QWidget):
 
         envelope_scene.populate(self.plotter, scene, built)
         envelope_scene.set_view(self.plotter, self._view, self._side, zoom=VIEW_ZOOM)
-        self.plotter.render()
         self._shown = (scene, built)
         self._show_legend(scene, built)
         self._wanted = None
+        self._unrendered = True
+        QTimer.singleShot(0, self._render)  # keys typed meanwhile are handled first
+
+    def _render(self) -> None:
+        if self.plotter is None or not self._unrendered:
+            return
+        self._unrendered = False
+        self.plotter.render()
         self.drawn.emit()
 
     def _draw_ready(self) -> None:
@@ -345,7 +358,8 @@ class ViewPanel(QWidget):
 
     def is_idle(self) -> bool:
         """True when the figure shows the latest wish (nothing pending or being built)."""
-        return self._wanted is None and not self._runner.is_busy() and self._ready is None
+        return self._wanted is None and not self._runner.is_busy() and self._ready is None \
+            and not self._unrendered
 
     def set_view(self, name: str) -> None:
         self._view = name

@@ -399,6 +399,7 @@ class MainWindow(QMainWindow):
         self.comparison.picked.connect(self._redraw)  # the target markers follow its row
         train = self.tasks.lane("train")
         train.finished.connect(self._on_training)
+        train.partial.connect(self._on_training_partial)
         train.failed.connect(lambda _key, message: self.training.show_failed(message))
         train.progress.connect(lambda _key, f: self.training.show_progress(f))
         self.tasks.lane("rsa").finished.connect(self._on_surface)
@@ -881,9 +882,15 @@ class MainWindow(QMainWindow):
         self.tasks.lane("train").start("train", train_row, outcome)
 
     def _on_training(self, _key, answer: dict) -> None:
-        outcome = answer["outcome"]
-        if outcome is self._training_for and outcome is self.results.outcome(outcome.key):
-            self.training.show_answer(outcome.key, answer)
+        if self._training_current(answer["outcome"]):
+            self.training.show_answer(answer["outcome"].key, answer)
+
+    def _on_training_partial(self, _key, answer: dict) -> None:
+        if self._training_current(answer["outcome"]):
+            self.training.show_partial(answer["outcome"].key, answer)
+
+    def _training_current(self, outcome: RowOutcome) -> bool:
+        return outcome is self._training_for and outcome is self.results.outcome(outcome.key)
 
     def _redraw(self) -> None:
         layers = []

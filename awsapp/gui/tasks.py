@@ -1,7 +1,8 @@
 """Worker-thread tasks in the style of Orange3's `concurrent` helpers.
 
 A task is a plain function `fn(state, *args)` that knows nothing of Qt: it reports through
-`state.set_progress(fraction)` and polls `state.is_interruption_requested()` (or passes
+`state.set_progress(fraction)` (and an answer before its last through
+`state.set_partial(data)`) and polls `state.is_interruption_requested()` (or passes
 `state.cancel_event` to the engine). It returns plain data (arrays, results, meshes), never
 widgets. A `Lane` runs tasks on its own QThreadPool, one live task per key: starting a task
 for a key cancels the one before it, so a row being edited never receives an old answer.
@@ -38,10 +39,17 @@ class TaskState:
 
     cancel_event: threading.Event = field(default_factory=threading.Event)
     _emit_progress: object = None
+    _emit_partial: object = None
 
     def set_progress(self, fraction: float) -> None:
         if self._emit_progress is not None and not self.cancel_event.is_set():
             self._emit_progress(float(fraction))
+
+    def set_partial(self, data) -> None:
+        """An answer to show until a better one comes (Lane.partial; the task's return
+        value is the final one)."""
+        if self._emit_partial is not None and not self.cancel_event.is_set():
+            self._emit_partial(data)
 
     def is_interruption_requested(self) -> bool:
         return self.cancel_event.is_set()
@@ -75,6 +83,7 @@ class _Relay(QObject):
     """
 
     progress = Signal(object, int, float)
+    partial = Signal(object, int, object)
     done = Signal(object, int, object)
     failed = Signal(object, int, str)
     refused = Signal(object, int, str)
@@ -115,6 +124,7 @@ class Lane(QObject):
 
     started = Signal(object)
     progress = Signal(object, float)
+    partial = Signal(object, object)  # (key, data) a task sent before its result
     finished = Signal(object, object)
     failed = Signal(object, str)
     refused = Signal(object, str)
@@ -138,8 +148,10 @@ class Lane(QObject):
         state = TaskState()
         relay = _Relay()
         state._emit_progress = lambda f: relay.progress.emit(key, serial, f)
+        state._emit_partial = lambda data: relay.partial.emit(key, serial, data)
         queued = Qt.ConnectionType.QueuedConnection
         relay.progress.connect(self._on_progress, queued)
+        relay.partial.connect(self._on_partial, queued)
         relay.done.connect(self._on_done, queued)
         relay.failed.connect(self._on_failed, queued)
         relay.refused.connect(self._on_refused, queued)
@@ -197,6 +209,11 @@ class Lane(QObject):
     def _on_progress(self, key, serial, fraction) -> None:
         if self._current(key, serial):
             self.progress.emit(key, fraction)
+
+    @Slot(object, int, object)
+    def _on_partial(self, key, serial, data) -> None:
+        if self._current(key, serial):
+            self.partial.emit(key, data)
 
     def _take(self, key, serial) -> bool:
         """Forget a finished task; True if it was still the live one for its key."""

@@ -2,8 +2,10 @@
 
 The row is the one picked first under Comparison. Its ranking needs one engine
 computation per measured limit (`awsapp.engine.training.training_gains`), seconds of work,
-so `train_row` runs as a `tasks.TaskRunner` task; the box shows "computing…" meanwhile and
-never a list that belongs to another row or to an older result of this one. Under the
+so `train_row` runs as a `tasks.TaskRunner` task; the box shows "computing…", then within
+about a second the first estimates (marked ≈, the papers' procedure), each replaced as its
+converged value comes, and never a list that belongs to another row or to an older result
+of this one. Under the
 gains, one line says which daily-living targets (`awsapp.engine.targets`) the row reaches.
 
 The engine names limits and targets by id; the texts here are the GUI's own, translated
@@ -30,10 +32,16 @@ GAINS_SHARE = 0.95  # of the progress bar: the targets' test after the gains is 
 
 
 def train_row(state, outcome: RowOutcome) -> dict:
-    """Task: the row's ranked training gains and which targets it reaches."""
+    """Task: the row's ranked training gains and which targets it reaches. The first
+    estimates and each refinement come as partial answers (same keys, no "reach" before
+    the last), the row's own result is the base."""
+    def partial(gains: list[Gain]) -> None:
+        state.set_partial({"outcome": outcome, "gains": gains})
+
     gains = training_gains(outcome.inputs, outcome.settings,
                            progress=lambda f: state.set_progress(GAINS_SHARE * f),
-                           cancel=state.cancel_event)
+                           cancel=state.cancel_event, base=outcome.result,
+                           on_partial=partial)
     reach = reachable_targets(outcome.inputs, outcome.settings)
     state.set_progress(1.0)
     return {"outcome": outcome, "gains": gains, "reach": reach}
@@ -82,16 +90,18 @@ def limit_name(field: str, after_more: bool = False) -> str:
 
 
 def gain_text(gain: Gain) -> str:
-    """"+38 dm³ for 10° more external rotation" in the interface language."""
+    """"+38 dm³ for 10° more external rotation" in the interface language; a first estimate
+    (Gain.estimate) starts with "≈ "."""
     step = gain.to_deg - gain.from_deg
     if step <= 0:
         return translate("TrainingBox", "{limit} is already at its maximum").format(
             limit=limit_name(gain.field))
     more = limit_name(gain.field, after_more=True)
+    about = "≈ " if gain.estimate else ""
     if gain.gain_dm3 <= 0:
-        return translate("TrainingBox", "no measurable gain for {step}° more {limit}").format(
-            step=number(step), limit=more)
-    return translate("TrainingBox", "+{gain} dm³ for {step}° more {limit}").format(
+        return about + translate("TrainingBox", "no measurable gain for {step}° more "
+                                 "{limit}").format(step=number(step), limit=more)
+    return about + translate("TrainingBox", "+{gain} dm³ for {step}° more {limit}").format(
         gain=number(gain.gain_dm3, ".0f"), step=number(step), limit=more)
 
 
@@ -133,6 +143,8 @@ class TrainingBox(QWidget):
         lay.addWidget(self.reach)
         lay.addStretch(1)
         self._clock = QElapsedTimer()
+        self._estimated = False  # first estimates on show, the converged gains coming
+        self._fraction = 0.0
         self.show_waiting(None)
 
     # --- what tests and the window read -------------------------------------------------
@@ -151,31 +163,61 @@ class TrainingBox(QWidget):
     def show_computing(self, key: str) -> None:
         self._clear(key)
         self._status(self.tr("computing…"))
-        self._clock.invalidate()
 
     def show_progress(self, fraction: float) -> None:
+        self._fraction = fraction
         if self._clock.isValid() and self._clock.elapsed() < PROGRESS_MS:
             return
         self._clock.start()
-        self._status(self.tr("computing… {0} %").format(number(100 * fraction, ".0f")))
+        percent = number(100 * fraction, ".0f")
+        self._status(self.tr("≈ first estimate, refining… {0} %").format(percent)
+                     if self._estimated else self.tr("computing… {0} %").format(percent))
+
+    def is_refining(self) -> bool:
+        """True while first estimates are shown and the converged gains are still coming."""
+        return self._estimated
+
+    def show_partial(self, key: str, answer: dict) -> None:
+        """A ranking before the last: first estimates (≈), some limits already converged."""
+        self._show_gains(key, answer["gains"])
+        self._estimated = True
+        self._clock.invalidate()
+        self.show_progress(self._fraction)
 
     def show_failed(self, message: str) -> None:
+        self._estimated = False
         self._status(self.tr("Not computed: {0}").format(message))
 
     def show_answer(self, key: str, answer: dict) -> None:
-        self._clear(key)
-        for label, gain in zip(self.gains, answer["gains"][:SHOWN_GAINS], strict=False):
-            label.setText(gain_text(gain))
-            label.setToolTip(self.tr("{limit}: {start}° → {end}°, ± {error} dm³ (error of the "
-                                     "two volumes)").format(
-                limit=limit_name(gain.field), start=number(gain.from_deg),
-                end=number(gain.to_deg), error=number(gain.error_dm3, ".1f")))
+        self._show_gains(key, answer["gains"])
+        self._estimated = False
+        self._status("")
         self.reach.setText(reach_line(answer["reach"]))
+
+    def _show_gains(self, key: str, gains: list[Gain]) -> None:
+        self.title.setText(self.tr("{0}: which motion to train").format(key))
+        for i, label in enumerate(self.gains):
+            gain = gains[i] if i < len(gains) else None
+            if gain is None:
+                tip = ""
+            elif gain.estimate:
+                tip = self.tr("First estimate by the papers' procedure (cubes at 5°); the "
+                              "converged value follows")
+            else:
+                tip = self.tr("{limit}: {start}° → {end}°, ± {error} dm³ (error of the two "
+                              "volumes)").format(
+                    limit=limit_name(gain.field), start=number(gain.from_deg),
+                    end=number(gain.to_deg), error=number(gain.error_dm3, ".1f"))
+            label.setText(gain_text(gain) if gain else "")
+            label.setToolTip(tip)
 
     def _clear(self, key: str | None) -> None:
         self.title.setText(self.tr("{0}: which motion to train").format(key) if key
                            else self.tr("Which motion to train"))
         self._status("")
+        self._estimated = False
+        self._fraction = 0.0
+        self._clock.invalidate()
         for label in self.gains:
             label.setText("")
             label.setToolTip("")
