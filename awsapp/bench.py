@@ -23,7 +23,7 @@ from functools import partial
 import numpy as np
 
 from awsapp.engine import params
-from awsapp.engine.inputs import parse_sheet
+from awsapp.engine.inputs import ArmInputs, parse_sheet
 from awsapp.engine.limits import flexion_range, rotation_range
 from awsapp.engine.settings import (
     PAPER_SETTINGS,
@@ -180,7 +180,7 @@ def _cold_start(with_cache: bool) -> float:
     """Seconds for a new process to import AWS and compute one arm (cache kept or not)."""
     code = ("import time; t = time.perf_counter()\n"
             "from awsapp.engine.workspace import compute\n"
-            "from awsapp.engine.inputs import parse_sheet\n"
+            "from awsapp.engine.inputs import ArmInputs, parse_sheet\n"
             "compute(parse_sheet(dict(flexion=170, retroflexion=60, abduction=170, "
             "adduction=10, external_rotation=90, internal_rotation=60, height_cm=180, "
             "side='right')), cache=None)\n"
@@ -197,6 +197,19 @@ def _cold_start(with_cache: bool) -> float:
     finally:
         if tmp:
             tmp.cleanup()
+
+
+def _training_as_the_window_does(arm: ArmInputs) -> tuple[float, float]:
+    """"Which motion to train" as the window runs it, nothing cached: the row's own result is
+    there already, the papers' estimates come first. Returns the seconds to the first
+    answer on show and to the converged one."""
+    uncached = partial(compute, cache=None)
+    base = uncached(arm, Settings())
+    first = []
+    start = time.perf_counter()
+    training_gains(arm, Settings(), compute_fn=uncached, base=base,
+                   on_partial=lambda _gains: first or first.append(time.perf_counter()))
+    return first[0] - start, time.perf_counter() - start
 
 
 def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
@@ -219,6 +232,7 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     # visit and its eight variants (one run: it takes seconds)
     training_s, gains = _median_time(
         lambda: training_gains(sheet[0], Settings(), compute_fn=partial(compute, cache=None)), 1)
+    first_s, window_s = _training_as_the_window_does(sheet[0])
     report = {
         "paper_settings_healthy_s": paper_s,
         "paper_settings_healthy_dm3": paper.volume_dm3,
@@ -237,6 +251,8 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
         "speedup_vs_plain": plain_s / paper_s,
         "training_gains_cold_s": training_s,
         "training_gains_top": gains[0].text,
+        "training_first_answer_s": first_s,
+        "training_window_s": window_s,
         "cold_start_cached_s": _cold_start(True),
         "cold_start_uncached_s": _cold_start(False),
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
@@ -260,6 +276,8 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     print(f"{'speed-up over plain numpy':52s} {report['speedup_vs_plain']:8.0f} x")
     print(f"{'training gains, cold (V1, default settings)':52s} {training_s:8.1f} s   "
           f"{gains[0].text}")
+    print(f"{'training, as the window: first estimate / converged':52s} {first_s:8.1f} s / "
+          f"{window_s:.1f} s")
     print(f"{'cold start, kernels cached / not cached':52s} "
           f"{report['cold_start_cached_s']:5.1f} s / {report['cold_start_uncached_s']:.1f} s")
     print(f"{'peak memory':52s} {report['peak_rss_mb']:8.0f} MB")

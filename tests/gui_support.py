@@ -12,6 +12,7 @@ SHOULDER = ("flexion", "retroflexion", "abduction", "adduction", "external_rotat
             "internal_rotation")
 _fresh = itertools.count(1)
 WAIT_MS = 60_000  # longest wait for a row's result (a loaded machine compiles kernels first)
+TRAIN_MS = 240_000  # nine engine computations per row on a shared 2-core machine, cold cache
 
 
 def fresh_row(base=(100, 40, 90, 10, 45, 50)) -> dict[str, str]:

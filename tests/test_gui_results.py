@@ -7,7 +7,16 @@ import pytest
 from awsapp.engine.inputs import parse_sheet
 from awsapp.engine.workspace import compute
 from awsapp.gui.fields import ResultLabel
-from tests.gui_support import WAIT_MS, close_window, fresh_row, make_window, sheet_fields, type_row
+from awsapp.records.demo import demo_patient
+from tests.gui_support import (
+    TRAIN_MS,
+    WAIT_MS,
+    close_window,
+    fresh_row,
+    make_window,
+    sheet_fields,
+    type_row,
+)
 
 
 def wait_result(qtbot, window, key):
@@ -112,46 +121,41 @@ def qtbot_left():
     return Qt.MouseButton.LeftButton
 
 
-def test_gui_thread_is_not_blocked_while_two_rows_compute(qtbot, window):
-    from PySide6.QtCore import QElapsedTimer, QTimer
+def test_gui_thread_is_never_away_100_ms_from_the_first_keystroke_to_the_last_result(qtbot):
+    """A row typed into the demo patient key by key (real key events, the event loop
+    running between them): from the first keystroke until its result, the comparison, the
+    training gains (estimates, then converged), the RSA and the figure are all shown, every
+    redraw included, the GUI thread never goes 100 ms without handling its events (the
+    issue's bound on this 2-core machine with Mesa's software renderer). The median and the
+    worst gap are printed (README, "Typing without hitches")."""
+    from awsapp.gui.latency import GapMeter, settled, type_row
 
-    compute(parse_sheet(sheet_fields(fresh_row())))  # JIT warm, outside the measurement
-    qtbot.waitUntil(window.view.is_idle, timeout=WAIT_MS)  # the first drawing is done too
-    window.arm.precise.setChecked(True)
-    rows = window.table.visits[:2]
-    for row in rows:
-        values = fresh_row()
-        for name, text in values.items():
-            row.edits[name].setText(text)
-    gaps = []
-    clock = QElapsedTimer()
-    timer = QTimer()
-    timer.setInterval(10)
-
-    def tick():
-        gaps.append(clock.restart())
-
-    timer.timeout.connect(tick)
-    done = set()
-
-    def arrived(key, _outcome):
-        done.add(key)
-        if done >= {"V1", "V2"}:
-            timer.stop()  # the computations are over; the figure is drawn after them
-
-    window.results.result_ready.connect(arrived)
-    for row in rows:
-        window.results.row_edited(row)
-    qtbot.waitUntil(lambda: window.runner.is_busy(), timeout=5000)
-    assert len(window.runner.running_keys()) == 2
-    # measured from here: the two computations run (the edits' own redraw of the figure,
-    # on the GUI thread as VTK requires, came before them and is not computing)
-    clock.start()
-    timer.start()
-    qtbot.waitUntil(lambda: done >= {"V1", "V2"}, timeout=WAIT_MS)
-    assert len(gaps) > 20
-    print(f"largest event-loop gap while two rows computed: {max(gaps)} ms")
-    assert max(gaps) < 100, f"the event loop stalled for {max(gaps)} ms"
+    window = make_window(qtbot, demo_patient())
+    try:
+        compute(parse_sheet(sheet_fields(fresh_row())))  # JIT warm, outside the measurement
+        qtbot.waitUntil(lambda: settled(window) and window.training.reach_text() != "",
+                        timeout=TRAIN_MS)
+        row = window.table.visits[3]
+        assert row.is_blank()
+        meter = GapMeter()
+        drawn = []
+        window.view.drawn.connect(lambda: drawn.append(True))
+        meter.start()
+        type_row(row, fresh_row())
+        qtbot.waitUntil(lambda: window.results.outcome("V4") is not None, timeout=WAIT_MS)
+        qtbot.waitUntil(lambda: settled(window), timeout=TRAIN_MS)
+        meter.stop()
+        assert window.comparison.keys() == ("V4", "Vh")  # the sheet led to the new visit
+        assert window.training.title.text() == "V4: which motion to train"
+        assert len(window.training.gain_lines()) == 3
+        assert len(drawn) == 1  # once, with the new visit: not per key, not before its result
+        assert any(label.startswith("V4") for label in window.view.drawn_labels)
+        print(f"event-loop gaps while typing a row until all was shown: median "
+              f"{meter.median():.0f} ms, worst {meter.worst()} ms, {len(meter.gaps)} ticks")
+        assert len(meter.gaps) > 100
+        assert meter.worst() < 100, f"the event loop stalled for {meter.worst()} ms"
+    finally:
+        close_window(window)
 
 
 def test_closing_the_window_during_a_computation_is_clean(qtbot):

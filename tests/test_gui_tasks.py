@@ -116,3 +116,30 @@ def test_a_refused_task_gives_its_reason_as_it_is(qtbot):
     qtbot.waitUntil(lambda: bool(refused), timeout=5000)
     assert refused == [("V1", "Not computed: these settings need about 5.6 GB of memory")]
     assert failed == [] and not lane.is_busy()
+
+
+def test_partial_answers_come_in_order_before_the_result_and_a_replaced_task_sends_none(qtbot):
+    lane = Lane(max_threads=2)
+    partial, got = [], []
+    lane.partial.connect(lambda key, data: partial.append((key, data)))
+    lane.finished.connect(lambda key, value: got.append((key, value)))
+    old_may_go_on = threading.Event()
+
+    def old(state):
+        old_may_go_on.wait(10)
+        state.set_partial("stale estimate")  # sent after the row was edited: dropped
+        return "stale"
+
+    def task(state):
+        for step in ("estimate", "one refined"):
+            state.set_partial(step)
+        return "final"
+
+    lane.start("train", old)
+    lane.start("train", task)
+    qtbot.waitUntil(lambda: got == [("train", "final")], timeout=5000)
+    old_may_go_on.set()
+    assert lane.wait(5000)
+    QCoreApplication.processEvents()
+    assert partial == [("train", "estimate"), ("train", "one refined")]
+    assert got == [("train", "final")]

@@ -9,9 +9,7 @@ from awsapp.engine.targets import reachable_targets
 from awsapp.engine.training import training_gains
 from awsapp.engine.workspace import compute
 from awsapp.records.demo import demo_patient
-from tests.gui_support import WAIT_MS
-
-TRAIN_MS = 240_000  # nine engine computations per row on a shared 2-core machine, cold cache
+from tests.gui_support import TRAIN_MS, WAIT_MS
 
 
 def expected_lines(window, key):
@@ -21,6 +19,11 @@ def expected_lines(window, key):
     gains = training_gains(outcome.inputs, outcome.settings,
                            compute_fn=partial(compute, cache=None))
     return [g.text for g in gains[:3]], reachable_targets(outcome.inputs, outcome.settings)
+
+
+def answered(box) -> bool:
+    """The final answer is on show: converged gains and the targets' line."""
+    return len(box.gain_lines()) == 3 and bool(box.reach_text()) and not box.is_refining()
 
 
 def pick_row(qtbot, window, key):
@@ -34,7 +37,7 @@ def test_the_compared_row_shows_its_top_gains_and_reach(qtbot, window):
     pick_row(qtbot, window, "V1")
     box = window.training
     assert box.title.text() == "V1: which motion to train"
-    qtbot.waitUntil(lambda: len(box.gain_lines()) == 3, timeout=TRAIN_MS)
+    qtbot.waitUntil(lambda: answered(box), timeout=TRAIN_MS)
     lines, reach = expected_lines(window, "V1")
     assert box.gain_lines() == lines
     assert lines[0] == "+27 dm³ for 10° more retroflexion"  # README, "Beyond the papers"
@@ -51,7 +54,7 @@ def test_switching_the_row_clears_the_old_lines_first(qtbot, window):
     qtbot.waitUntil(lambda: len(window.results.current_keys()) == 4, timeout=WAIT_MS)
     box = window.training
     pick_row(qtbot, window, "V1")
-    qtbot.waitUntil(lambda: len(box.gain_lines()) == 3, timeout=TRAIN_MS)
+    qtbot.waitUntil(lambda: answered(box), timeout=TRAIN_MS)
     v1_lines = box.gain_lines()
     pick_row(qtbot, window, "V2")
     # at once, before any worker could answer: nothing of V1 is left on show
@@ -59,7 +62,7 @@ def test_switching_the_row_clears_the_old_lines_first(qtbot, window):
     assert box.status.text().startswith("computing…")
     assert box.title.text() == "V2: which motion to train"
     assert window.tasks.lane("train").is_running("train")  # the engine works in a worker
-    qtbot.waitUntil(lambda: len(box.gain_lines()) == 3, timeout=TRAIN_MS)
+    qtbot.waitUntil(lambda: answered(box), timeout=TRAIN_MS)
     lines, _ = expected_lines(window, "V2")
     assert box.gain_lines() == lines != v1_lines
 
@@ -69,8 +72,29 @@ def test_an_edited_row_loses_its_lines_until_its_new_result(qtbot, window):
     qtbot.waitUntil(lambda: window.results.outcome("V1") is not None, timeout=WAIT_MS)
     box = window.training
     pick_row(qtbot, window, "V1")
-    qtbot.waitUntil(lambda: len(box.gain_lines()) == 3, timeout=TRAIN_MS)
+    qtbot.waitUntil(lambda: answered(box), timeout=TRAIN_MS)
     window.table.visits[0].edits["abduction"].setText("85")
     window.results.row_edited(window.table.visits[0])
     assert box.gain_lines() == [] and box.reach_text() == ""
     assert "Waiting for a current result of V1" in box.status.text()
+
+
+def test_first_estimates_show_within_the_refinement_and_give_way_to_the_converged(qtbot, window):
+    """The box shows the papers' quick estimates (≈) while the converged gains are computed,
+    says so, and ends on exactly the engine's converged answer."""
+    window.load_patient(demo_patient())
+    qtbot.waitUntil(lambda: window.results.outcome("V1") is not None, timeout=WAIT_MS)
+    box = window.training
+    seen = []
+    window.tasks.lane("train").partial.connect(lambda _key, answer: seen.append(
+        (box.gain_lines(), box.status.text(), box.is_refining())))
+    pick_row(qtbot, window, "V1")
+    qtbot.waitUntil(lambda: answered(box), timeout=TRAIN_MS)
+    assert seen, "no first estimate was shown before the answer"
+    lines, status, refining = seen[0]
+    assert refining and len(lines) == 3 and all(line.startswith("≈ +") for line in lines)
+    assert lines[0].endswith("dm³ for 10° more retroflexion")
+    assert status.startswith("≈ first estimate, refining…")
+    assert box.gain_lines() == expected_lines(window, "V1")[0]
+    assert not any(line.startswith("≈") for line in box.gain_lines())
+    assert not box.status.isVisible()

@@ -1,5 +1,6 @@
-"""`awsapp bench [--server URL] [--json]`: speed and memory of the engine, or with --server
-the clinic register's scale figures (awsapp.bench_server)."""
+"""`awsapp bench [--server URL | --gui] [--json]`: speed and memory of the engine, with
+--server the clinic register's scale figures (awsapp.bench_server), with --gui the window's
+event-loop gaps (awsapp.bench_gui)."""
 
 from __future__ import annotations
 
@@ -12,11 +13,26 @@ def add_parser(sub) -> None:
     p.add_argument("--server", metavar="URL",
                    help="time search and sync on this clinic server instead (it is seeded "
                         "once with 10 000 BENCH- patients of 12 visits)")
+    p.add_argument("--gui", action="store_true",
+                   help="time the window instead: the event-loop gaps while a visit is "
+                        "typed, the language switched and a patient opened (needs a display, "
+                        "e.g. xvfb-run -a)")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run)
 
 
 def run(args) -> int:
+    if args.gui:
+        from awsapp.bench_gui import has_display, print_report, run_gui_bench
+
+        if not has_display():
+            raise UsageError("bench --gui needs a display: run it under xvfb-run -a")
+        try:
+            report = run_gui_bench()
+        except RuntimeError as exc:
+            raise CommandError(str(exc)) from None
+        print_report(report, args.json)
+        return 0
     if args.server is None:
         from awsapp.bench import run_benchmark
 

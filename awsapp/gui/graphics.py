@@ -213,7 +213,9 @@ class ViewPanel(QWidget):
     """The embedded 3-D view. Scenes are built in a worker, drawn on the GUI thread.
 
     While rows are still computing the redraw waits (`hold`), so opening a patient gives one
-    drawing instead of one per row, and drawing never competes with the row workers.
+    drawing instead of one per row, and drawing never competes with the row workers; a
+    scene built before they began is dropped, so typing a visit draws the figure once, when
+    its result has come (or, if no row computes, once the keys have paused).
     """
 
     drawn = Signal()
@@ -321,6 +323,8 @@ class ViewPanel(QWidget):
         scene, built = payload
         if self.plotter is None or scene is not self._wanted:
             return
+        if self._held:  # rows began computing meanwhile: their results make the drawing
+            return  # (the wish stays; the release builds it, or the newer one, again)
         if self._quiet.isActive():  # the therapist is typing: draw when the keys pause
             self._ready = payload
             return

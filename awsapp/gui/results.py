@@ -89,6 +89,10 @@ class RowResults(QObject):
     def current_keys(self) -> list[str]:
         return [r.key for r in self.table.rows() if r.key in self._current]
 
+    def has_pending(self) -> bool:
+        """A row waits for the typing to pause (DEBOUNCE_MS) before it is computed."""
+        return any(timer.isActive() for timer in self._timers.values())
+
     def numbers(self, key: str) -> dict[str, float]:
         """The values of the row's cells that hold valid numbers (for saving)."""
         return dict(self._numbers.get(key, {}))

@@ -1538,12 +1538,20 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
         <translation>računanje …</translation>
     </message>
     <message>
+        <source>≈ first estimate, refining… {0} %</source>
+        <translation>≈ prva ocena, natančnejši izračun … {0} %</translation>
+    </message>
+    <message>
         <source>computing… {0} %</source>
         <translation>računanje … {0} %</translation>
     </message>
     <message>
         <source>Not computed: {0}</source>
         <translation>Ni izračunano: {0}</translation>
+    </message>
+    <message>
+        <source>First estimate by the papers&apos; procedure (cubes at 5°); the converged value follows</source>
+        <translation>Prva ocena po postopku iz člankov (kocke pri 5°); natančna vrednost sledi</translation>
     </message>
     <message>
         <source>{limit}: {start}° → {end}°, ± {error} dm³ (error of the two volumes)</source>

@@ -1,0 +1,117 @@
+"""`python -m awsapp bench --gui`: how long the window's GUI thread is away, measured.
+
+The window opens on the demo patient with a database of its own in a temporary folder and
+nothing cached; once everything is shown, three things happen as a therapist does them,
+each measured from its first event to the moment everything it causes is on the screen
+(`awsapp.gui.latency.settled`): a new visit typed key by key into row 4 (about eight keys a
+second, Tab between the cells), the language switched through its menu action, and a stored
+patient opened. For each: the median and the worst gap between two ticks of a 10 ms timer
+on the GUI thread, and how long it took. The figures go into the README ("Typing without
+hitches"); the window test bounds the typing's worst gap.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import tempfile
+import time
+import uuid
+from pathlib import Path
+
+NEW_VISIT = {"flexion": "131", "retroflexion": "41", "abduction": "97", "adduction": "11",
+             "external_rotation": "43", "internal_rotation": "52"}
+"""A visit no earlier run left in a cache (the cache folder is new anyway)."""
+SETTLE_S = 600
+
+
+def has_display() -> bool:
+    """Qt's xcb platform aborts the process without a display: ask before starting it."""
+    if sys.platform != "linux" or os.environ.get("QT_QPA_PLATFORM"):
+        return True
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+
+
+def _wait(app, done, seconds: float = SETTLE_S) -> None:
+    end = time.monotonic() + seconds
+    while not done():
+        if time.monotonic() > end:
+            raise RuntimeError("the window did not settle within "
+                               f"{seconds:.0f} s")
+        app.processEvents()
+        time.sleep(0.002)
+
+
+def _measured(app, window, action, begun=lambda: True) -> dict:
+    """Figures of `action` from its start until `begun()` (what it set going has happened)
+    and everything is shown."""
+    from awsapp.gui.latency import GapMeter, settled
+
+    meter = GapMeter()
+    start = time.perf_counter()
+    meter.start()
+    action()
+    _wait(app, lambda: begun() and settled(window))
+    meter.stop()
+    return {"median_gap_ms": meter.median(), "worst_gap_ms": meter.worst(),
+            "seconds": time.perf_counter() - start}
+
+
+def run_gui_bench() -> dict:
+    """Open the window, do the three things, return their figures."""
+    folder = Path(tempfile.mkdtemp(prefix="aws-bench-gui-"))
+    os.environ["AWS_CACHE_DIR"] = str(folder / "cache")
+    os.environ["AWS_DATA_DIR"] = str(folder / "data")
+    os.environ.setdefault("QT_API", "pyside6")
+    from PySide6.QtWidgets import QApplication
+
+    from awsapp.gui import i18n
+    from awsapp.gui.latency import settled, type_row
+    from awsapp.gui.main_window import MainWindow
+    from awsapp.records.database import Database
+    from awsapp.records.demo import demo_patient
+
+    app = QApplication.instance() or QApplication([])
+    i18n.install("en")
+    db = Database(folder / "data" / "aws.sqlite3")
+    other = demo_patient()
+    other.uuid, other.name = str(uuid.uuid4()), "Second Patient"
+    for visit, shift in zip(other.visits, (7, 9, 11), strict=False):
+        visit.flexion += shift
+    other_id = db.save_patient(other)
+    window = MainWindow(demo_patient(), db=db)
+    window.resize(1400, 900)
+    window.show()
+    report = {}
+    try:
+        start = time.perf_counter()
+        _wait(app, lambda: settled(window) and window.training.reach_text() != "")
+        report["open_demo_first_s"] = time.perf_counter() - start
+        row = window.table.visits[3]
+        report["typing"] = _measured(app, window, lambda: type_row(row, NEW_VISIT))
+        report["language_switch"] = _measured(
+            app, window, lambda: next(a for a in window.language_actions.actions()
+                                      if a.objectName() == "language_sl").trigger(),
+            begun=lambda: i18n.current() == "sl")
+        report["patient_open"] = _measured(
+            app, window, lambda: window.load_patient(db.load_patient(other_id)))
+    finally:
+        window.session.discard()
+        window.close()
+        db.close()
+        i18n.install("en")
+    return report
+
+
+def print_report(report: dict, as_json: bool) -> None:
+    if as_json:
+        print(json.dumps(report))
+        return
+    names = {"typing": "typing a visit (row 4) until all is shown",
+             "language_switch": "switching the language to Slovenian",
+             "patient_open": "opening a stored patient (3 visits + healthy)"}
+    for key, label in names.items():
+        part = report[key]
+        print(f"{label:52s} median {part['median_gap_ms']:5.0f} ms, worst "
+              f"{part['worst_gap_ms']:5.0f} ms, {part['seconds']:5.1f} s")
