@@ -55,7 +55,7 @@ def _measured(app, window, action, begun=lambda: True) -> dict:
     _wait(app, lambda: begun() and settled(window))
     meter.stop()
     return {"median_gap_ms": meter.median(), "worst_gap_ms": meter.worst(),
-            "seconds": time.perf_counter() - start}
+            "seconds": time.perf_counter() - start, "late_in": meter.causes()}
 
 
 def run_gui_bench() -> dict:
@@ -115,3 +115,5 @@ def print_report(report: dict, as_json: bool) -> None:
         part = report[key]
         print(f"{label:52s} median {part['median_gap_ms']:5.0f} ms, worst "
               f"{part['worst_gap_ms']:5.0f} ms, {part['seconds']:5.1f} s")
+        for cause in part["late_in"]:
+            print(f"    late ticks: {cause}")

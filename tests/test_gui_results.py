@@ -153,7 +153,8 @@ def test_gui_thread_is_never_away_100_ms_from_the_first_keystroke_to_the_last_re
         print(f"event-loop gaps while typing a row until all was shown: median "
               f"{meter.median():.0f} ms, worst {meter.worst()} ms, {len(meter.gaps)} ticks")
         assert len(meter.gaps) > 100
-        assert meter.worst() < 100, f"the event loop stalled for {meter.worst()} ms"
+        assert meter.worst() < 100, \
+            f"the event loop stalled for {meter.worst()} ms: {'; '.join(meter.causes())}"
     finally:
         close_window(window)
 

@@ -13,7 +13,8 @@ colour-vision deficiencies).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import functools
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -113,8 +114,18 @@ def layer_colours(scene: Scene) -> list[str]:
     return [lay.colour or next(free) for lay in scene.layers]
 
 
+def shaded(mesh: pv.PolyData, split_sharp_edges: bool = False) -> pv.PolyData:
+    """The mesh with the point normals smooth shading needs, computed here (a worker) so
+    that the GUI thread's add_mesh only interpolates them (`_add_surface`); what pyvista's
+    smooth_shading would compute in add_mesh, on the GUI thread, for every drawing."""
+    if mesh.n_points == 0 or mesh.n_verts + mesh.n_lines == mesh.n_cells:
+        return mesh  # nothing to shade (compute_normals needs polygons)
+    return mesh.compute_normals(cell_normals=False, split_vertices=split_sharp_edges)
+
+
 def build(scene: Scene) -> Built:
-    """All meshes of the scene; no render window is touched."""
+    """All meshes of the scene, with their normals for smooth shading; no render window is
+    touched."""
     layers = []
     for lay, colour in zip(scene.layers, layer_colours(scene), strict=True):
         if lay.mesh is not None:
@@ -123,16 +134,21 @@ def build(scene: Scene) -> Built:
             mesh = cube_mesh(lay.result.occupancy)
         else:
             mesh = result_mesh(lay.result, smooth=scene.smooth)
+        if not scene.show_cubes:
+            mesh = shaded(mesh)
         pts = lay.result.points if scene.show_points and lay.result is not None else None
         layers.append((lay, colour, mesh, pts))
     first = scene.first_result()
     settings = scene.settings or (first.settings if first is not None else Settings())
     height = scene.height_cm or (first.inputs.height_cm if first is not None else None)
-    body = body_meshes(height, settings.body) if scene.show_body and height else {}
+    body = {name: shaded(mesh, split_sharp_edges=True) for name, mesh in
+            (body_meshes(height, settings.body) if scene.show_body and height else {}).items()}
     shoulder = None
     if scene.show_shoulder_complex and first is not None:
-        shoulder = shoulder_complex_mesh(first.inputs, settings, scene.pose)
-    return Built(layers, body, shoulder, target_markers(scene.targets))
+        shoulder = shaded(shoulder_complex_mesh(first.inputs, settings, scene.pose))
+    markers = [replace(m, mesh=shaded(m.mesh)) if m.reached else m
+               for m in target_markers(scene.targets)]
+    return Built(layers, body, shoulder, markers)
 
 
 def populate(plotter, scene: Scene, built: Built | None = None) -> None:
@@ -151,6 +167,14 @@ def populate(plotter, scene: Scene, built: Built | None = None) -> None:
         plotter.suppress_rendering = suppressed
 
 
+def _add_surface(plotter, mesh, smooth: bool, **kwargs):
+    """add_mesh with smooth shading from the normals `build` computed (Phong interpolation),
+    or flat."""
+    if smooth and "Normals" in mesh.point_data:
+        return plotter.add_mesh(mesh, smooth_shading=False, interpolation="phong", **kwargs)
+    return plotter.add_mesh(mesh, smooth_shading=smooth, **kwargs)
+
+
 def _populate(plotter, scene: Scene, built: Built) -> None:
     plotter.clear()  # also removes the lights
     plotter.enable_lightkit()
@@ -165,16 +189,15 @@ def _populate(plotter, scene: Scene, built: Built) -> None:
         plotter.disable_depth_peeling()
         plotter.renderer.SetUseOIT(True)
     for name, mesh in built.body.items():
-        plotter.add_mesh(mesh, color=BODY_COLOUR, smooth_shading=True, split_sharp_edges=True,
-                         specular=0.2, name=f"body-{name}")
+        _add_surface(plotter, mesh, True, color=BODY_COLOUR, specular=0.2, name=f"body-{name}")
     if built.shoulder is not None:
-        plotter.add_mesh(built.shoulder, color=SHOULDER_COLOUR, smooth_shading=True,
-                         specular=0.3, name="shoulder-complex")
+        _add_surface(plotter, built.shoulder, True, color=SHOULDER_COLOUR, specular=0.3,
+                     name="shoulder-complex")
     for i, (lay, colour, mesh, pts) in enumerate(built.layers):
         if mesh.n_points:
-            plotter.add_mesh(mesh, color=colour, opacity=lay.opacity,
-                             smooth_shading=not scene.show_cubes, specular=0.3,
-                             show_edges=False, name=f"layer-{i}")
+            _add_surface(plotter, mesh, not scene.show_cubes, color=colour,
+                         opacity=lay.opacity, specular=0.3, show_edges=False,
+                         name=f"layer-{i}")
         if pts is not None and len(pts):
             plotter.add_points(np.asarray(pts, dtype=np.float32), color=colour, point_size=2,
                                name=f"points-{i}")
@@ -217,9 +240,8 @@ def _add_markers(plotter, markers: list[Marker]) -> None:
         return
     labels = []
     for marker in markers:
-        plotter.add_mesh(marker.mesh, color=marker.colour, smooth_shading=marker.reached,
-                         ambient=0.45, diffuse=0.75, specular=0.4,
-                         name=f"target-{marker.name}")
+        _add_surface(plotter, marker.mesh, marker.reached, color=marker.colour, ambient=0.45,
+                     diffuse=0.75, specular=0.4, name=f"target-{marker.name}")
         actor = _label_actor(marker)
         plotter.add_actor(actor, name=f"target-label-{marker.name}", reset_camera=False,
                           pickable=False)
@@ -232,6 +254,11 @@ LABEL_GAP_PX = (11, 9)
 """A label's near edge this far right (or left) of its marker's centre, its middle this far
 above (or below) it."""
 MARKER_PX = 7  # half the room a marker takes on screen, kept free of labels
+
+
+@functools.cache
+def _label_font() -> str:
+    return str(resource("fonts", LABEL_FONT))  # resolving the path took ms of the GUI thread
 
 
 def _label_actor(marker: Marker):
@@ -250,7 +277,7 @@ def _label_actor(marker: Marker):
     position.SetValue(*LABEL_GAP_PX)
     prop = actor.GetTextProperty()
     prop.SetFontFamily(4)  # VTK_FONT_FILE
-    prop.SetFontFile(str(resource("fonts", LABEL_FONT)))
+    prop.SetFontFile(_label_font())
     prop.SetFontSize(13)
     prop.SetColor(0.13, 0.13, 0.13)
     prop.SetBackgroundColor(1.0, 1.0, 1.0)
