@@ -18,13 +18,15 @@ own procedure (`estimate_settings`: the cube method at 5° and ν = 10 %, the sa
 conventions), tens of times faster than the converged volumes, then refined one variant at
 a time. The papers' volumes are biased (their surface cubes count half), but the bias is
 nearly the same for a visit and its variants on one grid, so their differences rank the
-limits as the converged ones do: for the demo's first visit, the frozen-shoulder visit of
-2007 and the healthy arm of 2004, under both models, the estimates came within 1-3 dm³ of
-the converged gains (8 dm³ once, the healthy arm's flexion under the shoulder complex) and
-named the same three limits first in five of the six cases, the same three in another order
-in the sixth (README, "Which motion to train, at once"). Estimates are marked
-(`Gain.estimate`) and never zeroed by the papers' error bound, which bounds each volume, not
-the difference of two on the same grid.
+limits much as the converged ones do. Measured at H 170 cm for the demo's first visit, the
+frozen-shoulder visit of 2007 and the healthy arm of 2004, under both models: 46 of the 48
+estimates came within 3 dm³ of the converged gains (the healthy arm under the shoulder
+complex: flexion 8 instead of 16, elbow extension 5 instead of 0); the same three limits
+came first in the same order four times, in another order once, and once the third
+differed (the demo's first visit under the shoulder complex: external rotation, 12 dm³,
+instead of abduction, 13 dm³; README, "Which motion to train, at once"). Estimates are
+marked (`Gain.estimate`) and never zeroed by the papers' error bound, which bounds each
+volume, not the difference of two on the same grid.
 """
 
 from __future__ import annotations
