@@ -112,13 +112,14 @@ class MainWindow(QMainWindow):
         return self.session.patient
 
     # --- layout ----------------------------------------------------------------------
-    def _build(self) -> None:
-        """Every widget, action and worker of the window, in the current language."""
+    def _build(self, view: ViewPanel | None = None) -> None:
+        """Every widget, action and worker of the window, in the current language (the 3-D
+        view kept from before a language switch, if given)."""
         self.tasks = TaskRunner(self)
         self.runner = self.tasks.lane("rows")
         self._surfaces: dict[str, tuple[RowOutcome, dict]] = {}  # key -> (outcome, its RSA)
         self._training_for = None  # the RowOutcome whose training gains are shown or coming
-        self._build_form()
+        self._build_form(view)
         self.results = RowResults(self.table, self._context, self.runner,
                                   self.tasks.lane("normal"), Settings(), self)
         self._build_actions()
@@ -160,12 +161,12 @@ class MainWindow(QMainWindow):
     def _app_title(self) -> str:
         return self.tr("AWS — arm-reachable workspace")
 
-    def _build_form(self) -> None:
+    def _build_form(self, view: ViewPanel | None = None) -> None:
         self.header = HeaderForm()
         self.arm = ArmLine()
         self.table = RomTable()
         self.controls = GraphicsControls()
-        self.view = ViewPanel()
+        self.view = view or ViewPanel()
         self.comparison = ComparisonBox()
         self.training = TrainingBox()
         self.surface = SurfaceBox()
@@ -937,9 +938,10 @@ class MainWindow(QMainWindow):
         """Show the whole window in `lang` now and keep the choice for the next start.
 
         Nothing typed is lost: the patient is saved as usual, the form's state is taken
-        widget by widget (texts exactly as typed, also wrong ones), every widget is built
-        again in the new language and given that state back, and the rows are validated
-        and computed again (from the cache), so their messages are in the new language.
+        widget by widget (texts exactly as typed, also wrong ones), every widget but the
+        3-D view is built again in the new language and given that state back, and the
+        rows are validated and computed again (from the cache), so their messages are in
+        the new language.
         """
         if lang not in i18n.LANGUAGES:
             return
@@ -954,9 +956,11 @@ class MainWindow(QMainWindow):
         state, rows = form_state.take(self.centralWidget()), len(self.table.visits)
         focused = QApplication.focusWidget()
         focus_name = focused.objectName() if focused and self.isAncestorOf(focused) else ""
+        view = self.view
+        view.setParent(self)  # out of the old form, which the rebuild deletes
         self._teardown()
         i18n.install(lang)
-        self._build()
+        self._build(view)
         self._show_demo_hint()
         self.table.set_row_count(rows)
         self._restore_form(state)
@@ -981,8 +985,11 @@ class MainWindow(QMainWindow):
         self._birth_date_done()
 
     def _teardown(self) -> None:
-        """Stop the workers and drop the widgets and actions before a rebuild."""
-        self._stop_work()
+        """Stop the workers and drop the widgets and actions before a rebuild. The 3-D view
+        stays: a new one would create its OpenGL context and compile its shaders again, the
+        longest wait of a language switch; its texts are made at every drawing anyway."""
+        self.results.reset()
+        self.tasks.shutdown()
         self.tasks.deleteLater()
         self.results.deleteLater()
         for action in self._actions:
