@@ -6,19 +6,25 @@
 #   bash installer/build.sh                # fresh virtual environment in build/installer/venv
 #   bash installer/build.sh --python PY    # use PY's environment as it is (no venv, no pip)
 #
-# The fresh environment gets exactly what pyproject.toml declares (`pip install .[installer]`),
-# so nothing from the developer's own environment ends up in the bundle. PyInstaller's work
-# files go to build/installer/pyinstaller; both build/ and dist/ are git-ignored.
+# The fresh environment gets exactly the lock file's versions and bytes
+# (installer/requirements-linux-py311.txt, `pip install --require-hashes`; refresh it with
+# `bash installer/lock.sh`), so two builds from one commit carry the same libraries and
+# nothing from the developer's own environment ends up in the bundle. The bundle records
+# them: resources/build.json (version, build id, commit, lock hash, every distribution's
+# version, every file), resources/licences/ and sbom.cdx.json (CycloneDX, from the lock).
+# PyInstaller's work files go to build/installer/pyinstaller; build/ and dist/ are ignored.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD="$ROOT/build/installer"
 DIST="$ROOT/dist"
 PYTHON=""
+LOCK=installer/requirements-linux-py311.txt
+LOCKED=no  # --python: that environment as it is, recorded as not installed from the lock
 
 while [ $# -gt 0 ]; do
   case "$1" in
     --python) PYTHON="$2"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "build.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -47,6 +53,11 @@ rm -rf "$DIST/awsapp"
 install -m 755 "$ROOT/installer/linux/install.sh" "$DIST/awsapp/install.sh"
 install -m 644 "$ROOT/installer/linux/awsapp.desktop" "$DIST/awsapp/awsapp.desktop"
 install -m 644 "$ROOT/resources/icons/awsapp.png" "$DIST/awsapp/awsapp.png"
+install -m 644 "$ROOT/installer/sbom-linux-py311.cdx.json" "$DIST/awsapp/sbom.cdx.json"
+# what the bundle is made of, written last so its file list is complete: licences, then
+# resources/build.json (versions, build id, every file)
+"$PYTHON" "$ROOT/installer/manifest.py" --bundle "$DIST/awsapp" --lock "$ROOT/$LOCK" \
+    --commit "$(git -C "$ROOT" rev-parse HEAD 2>/dev/null || echo unknown)" --locked "$LOCKED"
 
 PLATFORM="$(uname -s | tr "[:upper:]" "[:lower:]")-$(uname -m)"  # linux-x86_64
 ARCHIVE="$DIST/awsapp-$VERSION-$PLATFORM.tar.gz"

@@ -33,7 +33,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = argparse.ArgumentParser(
         prog="awsapp", description="AWS: the arm-reachable workspace from shoulder RoM.")
-    parser.add_argument("--version", action="version", version=f"awsapp {__version__}")
+    parser.add_argument("--version", action="version", version=f"awsapp {__version__}",
+                        help="show the version and exit; with --verbose also the build id, "
+                             "commit, lock file and the version of every library")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
         module = importlib.import_module(f"awsapp.cli.{name}")
@@ -45,6 +47,11 @@ def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if "--selftest" in argv:  # the installer's check, `awsapp --selftest [--out DIR]`
         argv = ["selftest"] + [a for a in argv if a != "--selftest"]
+    if "--version" in argv and "--verbose" in argv:  # which build this is, for support
+        from awsapp import build_info
+
+        print("\n".join(build_info.current().lines()))
+        return 0
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
