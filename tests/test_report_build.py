@@ -8,7 +8,7 @@ import pytest
 from pypdf import PdfReader
 from report_helpers import NAME, pdf_images, pdf_text
 
-from awsapp import __version__
+from awsapp import __version__, build_info
 from awsapp.report.build import build_report
 from awsapp.report.strings import UnknownLanguage
 
@@ -61,7 +61,7 @@ def test_footer_has_pages_version_and_every_setting(demo_report):
     for n, page in enumerate(pages, start=1):
         text = page.extract_text()
         assert f"Page {n} of {len(pages)}" in text
-        assert f"AWS {__version__}" in text
+        assert f"AWS {__version__} · build {build_info.current().build_id}" in text
         flat = " ".join(text.split())
         for key, value in settings.items():
             if key != "body":

@@ -293,6 +293,7 @@ class Database(PatientStore):
         except sqlite3.Error as exc:
             raise DatabaseError(f"{self.path}: cannot open the database ({exc})") from None
         try:
+            self._refuse_newer()  # before WAL mode, which would rewrite the file's header
             self._configure()
             self._migrate()
         except sqlite3.Error as exc:
@@ -321,17 +322,26 @@ class Database(PatientStore):
         c.execute("PRAGMA synchronous = FULL")
         c.create_function("aws_fold", 1, fold, deterministic=True)
 
-    def _migrate(self) -> None:
+    def _refuse_newer(self) -> None:
+        """A database from a newer AWS (the clinic installed an older version over it) is
+        refused before anything is written to it, so the newer AWS still finds it intact."""
         version = self._version()
         if version > schema.LATEST:
-            raise DatabaseError(f"{self.path}: made by a newer AWS (schema {version}); this "
-                                f"AWS reads schemas up to {schema.LATEST}")
+            from awsapp import __version__
+
+            raise DatabaseError(f"{self.path}: made by a newer AWS (schema {version}); AWS "
+                                f"{__version__} reads schemas up to {schema.LATEST}. Install "
+                                f"the newer AWS again; the file was not changed")
+
+    def _migrate(self) -> None:
+        version = self._version()
         if version == schema.LATEST:
             return
         if version >= 1:
             self._copy_to(self.path.with_name(f"{self.path.stem}-before-v{schema.LATEST}"
                                               f"{self.path.suffix}"))
         with self._transaction():
+            self._refuse_newer()  # a newer AWS may have upgraded it meanwhile
             version = self._version()  # another instance may have migrated meanwhile
             if version == 0:
                 for statement in schema.statements(schema.V1_SCHEMA):

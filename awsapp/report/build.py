@@ -32,7 +32,7 @@ from reportlab.platypus import (
     TableStyle,
 )
 
-from awsapp import __version__
+from awsapp import __version__, build_info
 from awsapp.engine.settings import Settings
 from awsapp.records.patient import Patient, other_side
 
@@ -79,6 +79,7 @@ def settings_text(settings: Settings, s: dict) -> str:
 def _footer_canvas(s: dict, patient: Patient, settings: Settings, printed: str):
     """A canvas class that knows the page count: pages are kept until save, then stamped."""
     settings_line = f"{s['footer_settings']}: {settings_text(settings, s)}"
+    build = build_info.current()  # which program made the report (awsapp.build_info)
     ident = " · ".join(x for x in (patient.name, patient.register_number) if x)
 
     class FooterCanvas(pdfcanvas.Canvas):
@@ -106,7 +107,8 @@ def _footer_canvas(s: dict, patient: Patient, settings: Settings, printed: str):
             self.setFillColor(MUTED)
             self.setFont(BOLD, 7)
             y = FOOTER_HEIGHT - 7.5 * mm
-            self.drawString(left, y, s["footer_program"].format(version=__version__))
+            self.drawString(left, y, s["footer_program"].format(version=__version__,
+                                                                build=build.build_id))
             self.drawRightString(right, y, s["footer_page"].format(page=self._pageNumber,
                                                                    pages=pages))
             self.setFont(REGULAR, 7)

@@ -214,7 +214,7 @@ EN = {
     # closing
     "signature": "Examined by",
     "signature_date": "Date",
-    "footer_program": "AWS {version}",
+    "footer_program": "AWS {version} · build {build}",
     "footer_page": "Page {page} of {pages}",
     "footer_settings": "Model settings",
     # the settings in the footer (awsapp.engine.settings): names, and values that are words
@@ -444,7 +444,7 @@ SL = {
     # closing
     "signature": "Pregledal(a)",
     "signature_date": "Datum",
-    "footer_program": "AWS {version}",
+    "footer_program": "AWS {version} · gradnja {build}",
     "footer_page": "Stran {page} od {pages}",
     "footer_settings": "Nastavitve modela",
     "setting_pair": "{name}: {value}",
