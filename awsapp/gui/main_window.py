@@ -44,6 +44,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from awsapp import paths
 from awsapp.engine.settings import PRECISE_SETTINGS, Settings
 from awsapp.records import aws_file
 from awsapp.records.aws_file import PatientDataError
@@ -285,6 +286,10 @@ class MainWindow(QMainWindow):
         self.act_help = action(self.tr("&User guide"), self.show_help,
                                QKeySequence.StandardKey.HelpContents,
                                sp.SP_DialogHelpButton, self.tr("The user guide"))
+        self.act_about = action(self.tr("&About AWS"), self.show_about, "",
+                                sp.SP_MessageBoxInformation,
+                                self.tr("Version, build, models, data folder and licences"))
+        self.act_about.setToolTip(self.act_about.statusTip())  # it has no shortcut
         self.act_exit = action(self.tr("E&xit"), self.close, QKeySequence.StandardKey.Quit,
                                sp.SP_DialogCloseButton, self.tr("Close AWS"))
         self.act_exit.setShortcut(QKeySequence("Ctrl+Q"))
@@ -330,7 +335,9 @@ class MainWindow(QMainWindow):
         menu.addMenu(self.tr("&Compute")).addAction(self.act_compute)
         language_menu = menu.addMenu(self.tr("&Language"))
         language_menu.addActions(self.language_actions.actions())
-        menu.addMenu(self.tr("&Help")).addAction(self.act_help)
+        help_menu = menu.addMenu(self.tr("&Help"))
+        help_menu.addAction(self.act_help)
+        help_menu.addAction(self.act_about)
 
         bar = self.addToolBar(self.tr("Main"))
         self._toolbar = bar
@@ -771,6 +778,16 @@ class MainWindow(QMainWindow):
 
     def show_help(self) -> None:
         HelpDialog(self).exec()
+
+    def show_about(self) -> None:
+        from .about import AboutDialog
+
+        if isinstance(self.db, Database):
+            backups = self.db.backup_dir
+        else:  # the clinic server keeps its own backups; no database: where they would be
+            backups = None if self.db is not None else paths.data_dir() / "backups"
+        self.about = AboutDialog(self, backups=backups)
+        self.about.open()
 
     # --- reactions -------------------------------------------------------------------
     def _add_row(self) -> None:

@@ -2,6 +2,53 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="sl" sourcelanguage="en">
 <context>
+    <name>AboutDialog</name>
+    <message>
+        <source>About AWS</source>
+        <translation>O programu AWS</translation>
+    </message>
+    <message>
+        <source>The arm-reachable workspace from the shoulder&apos;s ranges of motion.</source>
+        <translation>Dosegljivi delovni prostor roke iz obsegov gibljivosti rame.</translation>
+    </message>
+    <message>
+        <source>Build:</source>
+        <translation>Gradnja:</translation>
+    </message>
+    <message>
+        <source>Simplified model: {0}</source>
+        <translation>Poenostavljeni model: {0}</translation>
+    </message>
+    <message>
+        <source>Shoulder-complex model: {0}</source>
+        <translation>Model ramenskega kompleksa: {0}</translation>
+    </message>
+    <message>
+        <source>Models:</source>
+        <translation>Modela:</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Odpri</translation>
+    </message>
+    <message>
+        <source>Data folder:</source>
+        <translation>Mapa s podatki:</translation>
+    </message>
+    <message>
+        <source>on the clinic server, which makes its own backups</source>
+        <translation>na strežniku klinike, ki sam dela varnostne kopije</translation>
+    </message>
+    <message>
+        <source>Backups:</source>
+        <translation>Varnostne kopije:</translation>
+    </message>
+    <message>
+        <source>Licences…</source>
+        <translation>Licence …</translation>
+    </message>
+</context>
+<context>
     <name>ArmLine</name>
     <message>
         <source>Left shoulder</source>
@@ -488,6 +535,13 @@
     </message>
 </context>
 <context>
+    <name>LicencesDialog</name>
+    <message>
+        <source>Licences of the libraries AWS uses</source>
+        <translation>Licence knjižnic, ki jih uporablja AWS</translation>
+    </message>
+</context>
+<context>
     <name>Limit</name>
     <message>
         <source>flexion</source>
@@ -678,6 +732,14 @@
     <message>
         <source>The user guide</source>
         <translation>Navodila za uporabo</translation>
+    </message>
+    <message>
+        <source>&amp;About AWS</source>
+        <translation>&amp;O programu AWS</translation>
+    </message>
+    <message>
+        <source>Version, build, models, data folder and licences</source>
+        <translation>Različica, gradnja, modela, mapa s podatki in licence</translation>
     </message>
     <message>
         <source>E&amp;xit</source>
