@@ -8,7 +8,12 @@
 #   .../lib/awsapp/install.sh --uninstall [--prefix DIR]
 #   --no-selftest                     # skip the check (it takes about a minute)
 #
-# Nothing is downloaded. The user's data (patients) is never touched, not even by --uninstall.
+# Nothing is downloaded. The user's data folder (patients, preferences, backups) is never
+# changed, not even by --uninstall. Installing over an earlier installation first copies the
+# installing user's database into its backups folder (backups/before-install-<date>/), so
+# the new version's first start, which upgrades the database, has a copy to go back to;
+# other users' databases get the copy the new version makes itself before it upgrades one
+# (aws-before-v<schema>.sqlite3 beside it).
 set -euo pipefail
 SOURCE=$(cd "$(dirname "$0")" && pwd)
 if [ "$(id -u)" = "0" ]; then PREFIX=/usr/local; else PREFIX="$HOME/.local"; fi
@@ -19,7 +24,7 @@ while [ $# -gt 0 ]; do
     --prefix) PREFIX="$2"; shift 2 ;;
     --uninstall) UNINSTALL=yes; shift ;;
     --no-selftest) SELFTEST=no; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "install.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -45,6 +50,24 @@ fi
 
 [ -x "$SOURCE/awsapp" ] && [ -d "$SOURCE/_internal" ] || {
   echo "install.sh: run me from the unpacked bundle (awsapp/install.sh)" >&2; exit 1; }
+
+backup_data() {  # the installing user's database, as it is before the new version starts
+  local data="${AWS_DATA_DIR:-${XDG_DATA_HOME:-$HOME/.local/share}/aws}"
+  [ -f "$data/aws.sqlite3" ] || return 0
+  local copy
+  copy="$data/backups/before-install-$(date +%Y%m%d-%H%M%S)"
+  mkdir -p "$copy"
+  # the database with its write-ahead log: together they are the database as last saved
+  cp -p "$data/aws.sqlite3" "$copy/"
+  [ -f "$data/aws.sqlite3-wal" ] && cp -p "$data/aws.sqlite3-wal" "$copy/"
+  [ -f "$data/preferences.json" ] && cp -p "$data/preferences.json" "$copy/"
+  echo "copied the database in $data to $copy before the upgrade"
+}
+
+if [ -x "$DEST/awsapp" ] && [ "$SOURCE" != "$DEST" ]; then
+  echo "upgrading the AWS in $DEST: $("$DEST/awsapp" --version 2>/dev/null || echo unknown)"
+  backup_data
+fi
 
 if [ "$SOURCE" != "$DEST" ]; then
   mkdir -p "$PREFIX/lib"
