@@ -6,6 +6,9 @@
 # - the VTK extension modules that other VTK modules load from C++ (object factories for
 #   OpenGL rendering, text, interaction) and the Qt bridge pyvistaqt uses;
 # - a runtime hook that picks the Qt binding (and explains where numba caches its kernels).
+# And what it leaves out although PyInstaller's hooks would collect it (measured: the README's
+# "Bundle size"): Qt modules and plugins AWS never loads, Qt's translations other than
+# Slovenian, pillow's AVIF codec, and VTK's parallel and flow-path filters.
 import re
 import sys
 from pathlib import Path
@@ -41,9 +44,11 @@ FOREIGN_VTK = [f"vtkmodules.{name}" for name in (
     "vtkIOHDF", "vtkIOInfovis", "vtkIOMINC", "vtkIOParallel", "vtkIOParallelExodus",
     "vtkIOSegY", "vtkIOXdmf2", "vtkIOIOSS", "vtkIONetCDF", "vtkDomainsChemistry",
     "vtkAcceleratorsVTKmCore", "vtkAcceleratorsVTKmDataModel", "vtkAcceleratorsVTKmFilters",
-    "vtkGeovisCore", "vtkTestingRendering", "vtkWebCore", "vtkRenderingMatplotlib")]
+    "vtkGeovisCore", "vtkTestingRendering", "vtkWebCore", "vtkRenderingMatplotlib",
+    "vtkFiltersParallel", "vtkFiltersParallelDIY2", "vtkFiltersParallelImaging",
+    "vtkFiltersFlowPaths")]
 """VTK modules AWS does not use: foreign file formats, GPU accelerators, map projections,
-testing and web serving."""
+testing, web serving, parallel (MPI-style) and flow-path filters."""
 
 VTK_HIDDEN = [
     "vtkmodules.vtkRenderingOpenGL2",  # factory overrides: the actual render windows
@@ -73,7 +78,30 @@ EXCLUDES = [
     "trame", "IPython", "jupyter_client", "ipywidgets",
     # the test tools
     "pytest", "pytestqt", "_pytest",
+    # pillow's AVIF codec (5 MB of libavif): AWS reads and writes PNG only
+    "PIL._avif", "PIL.AvifImagePlugin",
 ]
+
+UNUSED_QT = (
+    # Qt Quick/QML and the virtual keyboard that drags them in: AWS is a widgets program
+    "libQt6Quick", "libQt6Qml", "libQt6VirtualKeyboard", "libqtvirtualkeyboardplugin",
+    # platforms for embedded screens and VNC, input from raw devices, network status
+    "libqeglfs", "libqlinuxfb", "libqvnc", "libqvkkhrdisplay", "libqminimalegl",
+    "plugins/egldeviceintegrations/", "plugins/generic/", "plugins/networkinformation/",
+    # image formats AWS never opens (it keeps PNG, SVG, ICO, JPEG)
+    "libqtiff", "libqwebp", "libqtga", "libqwbmp", "libqicns", "libqgif",
+)
+"""Parts of a Qt file's path that mark it as not needed (neither the selftest nor a GUI run
+loads them: LD_DEBUG=files, see the README)."""
+
+
+def keep(entry) -> bool:
+    """False for the Qt files of UNUSED_QT and Qt's translations other than Slovenian (the
+    English texts are built into Qt)."""
+    dest = entry[0].replace("\\", "/")
+    if "PySide6/Qt/translations/" in dest:
+        return dest.endswith("_sl.qm")
+    return not any(part in dest for part in UNUSED_QT)
 
 a = Analysis(
     [str(ROOT / "awsapp" / "__main__.py")],
@@ -84,6 +112,8 @@ a = Analysis(
     excludes=EXCLUDES,
     noarchive=False,
 )
+a.binaries = [entry for entry in a.binaries if keep(entry)]
+a.datas = [entry for entry in a.datas if keep(entry)]
 pyz = PYZ(a.pure)
 exe = EXE(
     pyz,

@@ -35,8 +35,11 @@ if [ -z "$PYTHON" ]; then
   rm -rf "$BUILD/venv"
   "${BASE_PYTHON:-python3}" -m venv "$BUILD/venv"
   PYTHON="$BUILD/venv/bin/python"
-  "$PYTHON" -m pip install -q --upgrade pip
-  "$PYTHON" -m pip install -q "$ROOT[installer]"
+  "$PYTHON" -m pip install -q --require-hashes --no-deps -r "$ROOT/$LOCK"
+  # AWS itself, for its metadata (which distributions it needs, awsapp/licences.py); its
+  # build backend, setuptools, comes from the lock
+  "$PYTHON" -m pip install -q --no-deps --no-index --no-build-isolation "$ROOT"
+  LOCKED=yes
 fi
 if ! "$PYTHON" -c "import PyInstaller" 2>/dev/null; then
   echo "build.sh: PyInstaller is not installed for $PYTHON (pyproject.toml's 'installer'" \
@@ -49,15 +52,24 @@ rm -rf "$DIST/awsapp"
 (cd "$ROOT" && "$PYTHON" -m PyInstaller --noconfirm --clean --log-level WARN \
     --workpath "$BUILD/pyinstaller" --distpath "$DIST" installer/awsapp.spec)
 
+# VTK's and llvmlite's libraries come with their symbol tables (a third of their size);
+# the program never needs them. Only these two: other wheels' libraries (numpy's OpenBLAS)
+# are patched in ways `strip` breaks, which is why the spec keeps strip=False.
+find "$DIST/awsapp/_internal/vtkmodules" "$DIST/awsapp/_internal/llvmlite" -type f \
+    -name "*.so*" -exec strip --strip-unneeded {} +
+
 # what installs the bundle goes into it, so the archive is all the IT person needs
 install -m 755 "$ROOT/installer/linux/install.sh" "$DIST/awsapp/install.sh"
 install -m 644 "$ROOT/installer/linux/awsapp.desktop" "$DIST/awsapp/awsapp.desktop"
 install -m 644 "$ROOT/resources/icons/awsapp.png" "$DIST/awsapp/awsapp.png"
 install -m 644 "$ROOT/installer/sbom-linux-py311.cdx.json" "$DIST/awsapp/sbom.cdx.json"
+# the commit it is built from; a checkout with uncommitted changes is not that commit
+COMMIT=$(git -C "$ROOT" rev-parse HEAD 2>/dev/null || echo unknown)
+[ -z "$(git -C "$ROOT" status --porcelain 2>/dev/null)" ] || COMMIT="$COMMIT-dirty"
 # what the bundle is made of, written last so its file list is complete: licences, then
 # resources/build.json (versions, build id, every file)
 "$PYTHON" "$ROOT/installer/manifest.py" --bundle "$DIST/awsapp" --lock "$ROOT/$LOCK" \
-    --commit "$(git -C "$ROOT" rev-parse HEAD 2>/dev/null || echo unknown)" --locked "$LOCKED"
+    --commit "$COMMIT" --locked "$LOCKED"
 
 PLATFORM="$(uname -s | tr "[:upper:]" "[:lower:]")-$(uname -m)"  # linux-x86_64
 ARCHIVE="$DIST/awsapp-$VERSION-$PLATFORM.tar.gz"

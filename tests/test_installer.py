@@ -6,6 +6,7 @@ import importlib.util
 import os
 import re
 import socket
+import sqlite3
 import subprocess
 import sys
 import tarfile
@@ -203,9 +204,213 @@ def test_bundle_builds_installs_and_passes_its_selftest(tmp_path):
     assert sorted(p.relative_to(prefix) for p in prefix.rglob("*")) == before
     assert list((home / ".cache" / "numba").rglob("sweep.*.nbi"))
 
+    _check_what_the_bundle_records(prefix / "lib" / "awsapp", home)
+    _gui_smoke_run(program, home)
+    _upgrade_keeps_every_patient(tmp_path, tmp_path / "unpacked" / "awsapp")
+
     # a failure is reported: the bundle's own error path, with an unusable output folder
     (home / "blocked").write_text("a file, not a folder")
     proc = subprocess.run([str(program), "--selftest", "--out", str(home / "blocked")],
                           env=_bare_env(home), capture_output=True, text=True, timeout=300)
     assert proc.returncode == 1
     assert "awsapp selftest: FAILED" in proc.stderr
+
+
+def _check_what_the_bundle_records(installed: Path, home: Path) -> None:
+    """The manifest lists exactly the bundle's files and the build's versions, which
+    `--version --verbose` prints; every bundled distribution has its licence text; the
+    SBOM is there; and what the spec leaves out is out."""
+    import json
+
+    from awsapp import licences
+
+    data = json.loads((installed / "_internal" / "resources" / "build.json").read_text())
+    files = sorted(p.relative_to(installed).as_posix() for p in installed.rglob("*")
+                   if p.is_file() or p.is_symlink())
+    assert data["files"] == [f for f in files if f != "_internal/resources/build.json"]
+    proc = subprocess.run([str(installed / "awsapp"), "--version", "--verbose"],
+                          env=_bare_env(home), capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    lines = proc.stdout.splitlines()
+    assert lines[1] == f"build {data['build_id']} (bundle)"
+    assert dict(line.split() for line in lines[4:]) == data["distributions"]
+    texts = {p.name for p in (installed / "_internal" / "resources" / "licences" /
+                              "distributions").iterdir()}
+    assert texts == {f"{n} {v}.txt" for n, v in data["distributions"].items()}
+    assert set(data["distributions"]) == set(licences.bundled_distributions())
+    assert json.loads((installed / "sbom.cdx.json").read_text())["bomFormat"] == "CycloneDX"
+    assert not [f for f in files if "libQt6Quick" in f or "QtWebEngine" in f
+                or "vtkFiltersParallel" in f]
+
+
+def _gui_smoke_run(program: Path, home: Path) -> None:
+    """The desktop program starts on the test's display, opens its database, shows the demo
+    patient and keeps running without an error for 20 s; then it is stopped."""
+    import time
+
+    env = dict(_bare_env(home), DISPLAY=os.environ["DISPLAY"],
+               AWS_DATA_DIR=str(home / "gui-data"))
+    if "XAUTHORITY" in os.environ:  # xvfb-run's cookie
+        env["XAUTHORITY"] = os.environ["XAUTHORITY"]
+    gui = subprocess.Popen([str(program)], env=env, stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while not (home / "gui-data" / "aws.sqlite3").exists():
+            assert gui.poll() is None, gui.communicate()[1][-3000:]
+            assert time.monotonic() < deadline, "the window never opened its database"
+            time.sleep(0.5)
+        time.sleep(20)  # the demo patient computes and draws meanwhile
+        assert gui.poll() is None, gui.communicate()[1][-3000:]
+    finally:
+        gui.terminate()
+        _, err = gui.communicate(timeout=60)
+    assert "Traceback" not in err, err[-3000:]
+
+
+# --- an upgrade over the version before the last schema change (slow, with the bundle) ----
+
+def _commit_before_the_last_schema_change() -> tuple[str, int]:
+    """The newest commit whose database schema is older than today's, and its version: the
+    parent of the commit that brought the current schema version."""
+    from awsapp.records import schema
+
+    def latest(commit: str) -> int:
+        text = subprocess.run(["git", "-C", str(ROOT), "show",
+                               f"{commit}:awsapp/records/schema.py"], capture_output=True,
+                              text=True, check=True).stdout
+        return max(int(n) for n in re.findall(r"(\d+): V\d+_STEP", text))
+
+    log = subprocess.run(["git", "-C", str(ROOT), "log", "--format=%H", "--",
+                          "awsapp/records/schema.py"], capture_output=True, text=True,
+                         check=True).stdout.split()
+    for commit in log:
+        before = latest(f"{commit}^")
+        if before < schema.LATEST:
+            return f"{commit}^", before
+    raise AssertionError("no commit with an older schema in this checkout's history")
+
+
+_OLD_VERSION_SCRIPT = r"""
+import json, sys
+from awsapp import preferences
+from awsapp.engine.workspace import compute
+from awsapp.records import aws_file
+from awsapp.records.database import Database
+from awsapp.records.demo import demo_patient
+from tests.records_samples import tricky_patient
+
+preferences.put("language", "sl")
+with Database() as db:
+    for patient in (demo_patient(), tricky_patient()):
+        db.save_patient(patient)
+    out = {"patients": {}, "volumes": {}}
+    for summary in db.list_patients():
+        patient = db.load_patient(summary.id)
+        out["patients"][patient.uuid] = aws_file.to_document(patient)["patient"]
+        out["volumes"][patient.uuid] = volumes = []
+        for visit in patient.visits:
+            try:
+                volumes.append(compute(patient.visit_inputs(visit), cache=None).volume_dm3)
+            except Exception as exc:
+                volumes.append(type(exc).__name__)
+json.dump(out, sys.stdout)
+"""
+
+_NEW_VERSION_VOLUMES = r"""
+import json, sys
+from awsapp.engine.workspace import compute
+from awsapp.records.database import Database
+
+out = {}
+with Database() as db:
+    for summary in db.list_patients():
+        patient = db.load_patient(summary.id)
+        out[patient.uuid] = volumes = []
+        for visit in patient.visits:
+            try:
+                volumes.append(compute(patient.visit_inputs(visit), cache=None).volume_dm3)
+            except Exception as exc:
+                volumes.append(type(exc).__name__)
+json.dump(out, sys.stdout)
+"""
+
+
+def _upgrade_keeps_every_patient(tmp_path: Path, unpacked: Path) -> None:
+    """The clinic's upgrade, as close as one build allows: the "old installation" is the
+    source of the commit before the last schema change (git archive) behind a bundle-shaped
+    folder installed with install.sh; it saves two patients and a preference and notes
+    their documents and volumes. The current bundle is then installed over it, and its own
+    `awsapp` upgrades the database, lists every patient and exports each: the documents are
+    the old ones, the preference and the backups are there, and the volumes the current
+    engine computes from the upgraded database are the old engine's.
+
+    What this does not prove: that an old *bundle* (its frozen libraries) wrote the file,
+    since no earlier release is tagged yet; tag this one and the next release can install
+    the real previous bundle instead of the source."""
+    import json
+
+    from awsapp.records import aws_file, schema
+
+    commit, old_schema = _commit_before_the_last_schema_change()
+    old = tmp_path / "old-source"
+    old.mkdir()
+    archive = subprocess.run(["git", "-C", str(ROOT), "archive", commit, "awsapp",
+                              "tests/records_samples.py"], capture_output=True, check=True)
+    subprocess.run(["tar", "-x", "-C", str(old)], input=archive.stdout, check=True)
+    old_bundle = tmp_path / "old-bundle" / "awsapp"
+    (old_bundle / "_internal").mkdir(parents=True)
+    (old_bundle / "awsapp").write_text(f'#!/bin/sh\nPYTHONPATH="{old}" exec "{sys.executable}"'
+                                       f' -m awsapp "$@"\n')
+    (old_bundle / "awsapp").chmod(0o755)
+    for source, name in ((ROOT / "installer" / "linux" / "install.sh", "install.sh"),
+                         (ROOT / "installer" / "linux" / "awsapp.desktop", "awsapp.desktop"),
+                         (ROOT / "resources" / "icons" / "awsapp.png", "awsapp.png")):
+        (old_bundle / name).write_bytes(source.read_bytes())
+    home, prefix, data = tmp_path / "up-home", tmp_path / "up-prefix", tmp_path / "up-data"
+    home.mkdir()
+    env = {"HOME": str(home), "PATH": "/usr/bin:/bin", "AWS_DATA_DIR": str(data),
+           "AWS_CACHE_DIR": str(tmp_path / "up-cache"), "LANG": "C.UTF-8"}
+    for bundle in (old_bundle, unpacked):
+        proc = subprocess.run(["bash", str(bundle / "install.sh"), "--prefix", str(prefix),
+                               "--no-selftest"], env=env, capture_output=True, text=True,
+                              timeout=600)
+        assert proc.returncode == 0, proc.stderr
+        if bundle is old_bundle:  # the old version at work: patients, a preference
+            made = subprocess.run([sys.executable, "-c", _OLD_VERSION_SCRIPT],
+                                  env=dict(env, PYTHONPATH=str(old)), cwd=old,
+                                  capture_output=True, text=True, timeout=600)
+            assert made.returncode == 0, made.stderr[-3000:]
+            before = json.loads(made.stdout)
+            conn = sqlite3.connect(data / "aws.sqlite3")
+            assert conn.execute("PRAGMA user_version").fetchone()[0] == old_schema
+            conn.close()
+    assert "upgrading the AWS in" in proc.stdout
+    assert list((data / "backups").glob("before-install-*/aws.sqlite3"))
+
+    program = prefix / "bin" / "awsapp"
+    bare = dict(_bare_env(home), AWS_DATA_DIR=str(data))
+    listed = subprocess.run([str(program), "patients"], env=bare, capture_output=True,
+                            text=True, timeout=300)
+    assert listed.returncode == 0, listed.stderr
+    conn = sqlite3.connect(data / "aws.sqlite3")
+    assert conn.execute("PRAGMA user_version").fetchone()[0] == schema.LATEST
+    conn.close()
+    assert (data / f"aws-before-v{schema.LATEST}.sqlite3").is_file()  # its own copy
+    ids = [line.split()[0] for line in listed.stdout.splitlines() if line[:1].isdigit()]
+    assert len(ids) == len(before["patients"]) == 2
+    after = {}
+    for patient_id in ids:
+        out = tmp_path / f"exported-{patient_id}.aws"
+        proc = subprocess.run([str(program), "export", patient_id, "--out", str(out)],
+                              env=bare, capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, proc.stderr
+        patient = aws_file.load_patient(out)
+        after[patient.uuid] = aws_file.to_document(patient)["patient"]
+    assert after == before["patients"]
+    assert json.loads((data / "preferences.json").read_text())["language"] == "sl"
+    volumes = subprocess.run([sys.executable, "-c", _NEW_VERSION_VOLUMES],
+                             env=dict(env, PYTHONPATH=str(ROOT)), capture_output=True,
+                             text=True, timeout=600)
+    assert volumes.returncode == 0, volumes.stderr[-3000:]
+    assert json.loads(volumes.stdout) == before["volumes"]
