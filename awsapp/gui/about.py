@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QUrl
+from PySide6.QtCore import Qt, QUrl
 from PySide6.QtGui import QDesktopServices
 from PySide6.QtWidgets import (
     QDialog,
@@ -52,9 +52,9 @@ class AboutDialog(QDialog):
         form = QFormLayout()
         self.build = self._value(info.build_id, "build")
         form.addRow(self.tr("Build:"), self.build)
-        self.models = QLabel(objectName="models", wordWrap=True)
-        self.models.setText(self.tr("Simplified model: {0}").format(PAPER_2004) + "<br>" +
-                            self.tr("Shoulder-complex model: {0}").format(PAPER_2007))
+        self.models = self._value(
+            self.tr("Simplified model: {0}").format(PAPER_2004) + "\n" +
+            self.tr("Shoulder-complex model: {0}").format(PAPER_2007), "models")
         form.addRow(self.tr("Models:"), self.models)
         folder_row = QHBoxLayout()
         self.folder = self._value(str(self.data_folder), "data_folder")
@@ -75,10 +75,12 @@ class AboutDialog(QDialog):
         buttons.rejected.connect(self.reject)
         lay.addWidget(buttons)
         self.licence_dialog: LicencesDialog | None = None
+        self.setMinimumWidth(640)
 
     @staticmethod
     def _value(text: str, name: str) -> QLabel:
         label = QLabel(text, objectName=name, wordWrap=True)
+        label.setTextFormat(Qt.TextFormat.PlainText)  # a folder's name is not markup
         label.setTextInteractionFlags(label.textInteractionFlags().TextSelectableByMouse)
         return label
 

@@ -317,8 +317,9 @@ class MainWindow(QMainWindow):
             act.triggered.connect(lambda _=False, lang=lang: QTimer.singleShot(
                 0, lambda: self.set_language(lang)))
         self._actions = [self.act_new, self.act_open, self.act_save, self.act_save_file,
-                         self.act_print, self.act_compute, self.act_help, self.act_exit,
-                         self.act_demo, self.act_trash, self.act_sync, self.language_actions]
+                         self.act_print, self.act_compute, self.act_help, self.act_about,
+                         self.act_exit, self.act_demo, self.act_trash, self.act_sync,
+                         self.language_actions]
 
         menu = QMenuBar(self)
         self.setMenuBar(menu)  # a rebuild's new menu bar replaces (and deletes) the old
