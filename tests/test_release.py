@@ -7,6 +7,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -32,13 +33,9 @@ def test_the_lock_pins_every_bundled_distribution_with_hashes():
     bundled = licences.bundled_distributions()
     assert set(bundled) <= set(pins), set(bundled) - set(pins)
     assert {"pyinstaller", "numba", "vtk", "pyside6", "reportlab"} <= set(pins)
-    blocks = [b for b in text.split("\n") if "==" in b and not b.startswith("#")]
-    assert len(blocks) == len(pins)
-    # every pinned line continues with at least one sha256 (pip --require-hashes needs it)
-    for name in pins:
-        after = text.split(f"\n{name}==", 1)[1] if f"\n{name}==" in text else text.split(
-            f"{name}==", 1)[1]
-        assert after.split("\n", 2)[1].strip().startswith("--hash=sha256:"), name
+    for name, version in pins.items():  # each pin goes on with its sha256 (--require-hashes)
+        assert re.search(rf"^{re.escape(name)}=={re.escape(version)} \\\n\s+--hash=sha256:"
+                         r"[0-9a-f]{64}", text, re.MULTILINE | re.IGNORECASE), name
     assert "file:///" not in text  # no machine's own index in the committed lock
 
 
