@@ -30,6 +30,10 @@ while [ $# -gt 0 ]; do
 done
 
 start=$(date +%s)
+# the commit it is built from, read before anything is built; a checkout with uncommitted
+# changes is not that commit
+COMMIT=$(git -C "$ROOT" rev-parse HEAD 2>/dev/null || echo unknown)
+[ -z "$(git -C "$ROOT" status --porcelain 2>/dev/null)" ] || COMMIT="$COMMIT-dirty"
 mkdir -p "$BUILD"
 if [ -z "$PYTHON" ]; then
   rm -rf "$BUILD/venv"
@@ -63,9 +67,6 @@ install -m 755 "$ROOT/installer/linux/install.sh" "$DIST/awsapp/install.sh"
 install -m 644 "$ROOT/installer/linux/awsapp.desktop" "$DIST/awsapp/awsapp.desktop"
 install -m 644 "$ROOT/resources/icons/awsapp.png" "$DIST/awsapp/awsapp.png"
 install -m 644 "$ROOT/installer/sbom-linux-py311.cdx.json" "$DIST/awsapp/sbom.cdx.json"
-# the commit it is built from; a checkout with uncommitted changes is not that commit
-COMMIT=$(git -C "$ROOT" rev-parse HEAD 2>/dev/null || echo unknown)
-[ -z "$(git -C "$ROOT" status --porcelain 2>/dev/null)" ] || COMMIT="$COMMIT-dirty"
 # what the bundle is made of, written last so its file list is complete: licences, then
 # resources/build.json (versions, build id, every file)
 "$PYTHON" "$ROOT/installer/manifest.py" --bundle "$DIST/awsapp" --lock "$ROOT/$LOCK" \
