@@ -6,31 +6,44 @@
 #   bash installer/build.sh                # fresh virtual environment in build/installer/venv
 #   bash installer/build.sh --python PY    # use PY's environment as it is (no venv, no pip)
 #
-# The fresh environment gets exactly what pyproject.toml declares (`pip install .[installer]`),
-# so nothing from the developer's own environment ends up in the bundle. PyInstaller's work
-# files go to build/installer/pyinstaller; both build/ and dist/ are git-ignored.
+# The fresh environment gets exactly the lock file's versions and bytes
+# (installer/requirements-linux-py311.txt, `pip install --require-hashes`; refresh it with
+# `bash installer/lock.sh`), so two builds from one commit carry the same libraries and
+# nothing from the developer's own environment ends up in the bundle. The bundle records
+# them: resources/build.json (version, build id, commit, lock hash, every distribution's
+# version, every file), resources/licences/ and sbom.cdx.json (CycloneDX, from the lock).
+# PyInstaller's work files go to build/installer/pyinstaller; build/ and dist/ are ignored.
 set -euo pipefail
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 BUILD="$ROOT/build/installer"
 DIST="$ROOT/dist"
 PYTHON=""
+LOCK=installer/requirements-linux-py311.txt
+LOCKED=no  # --python: that environment as it is, recorded as not installed from the lock
 
 while [ $# -gt 0 ]; do
   case "$1" in
     --python) PYTHON="$2"; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "build.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
 
 start=$(date +%s)
+# the commit it is built from, read before anything is built; a checkout with uncommitted
+# changes is not that commit
+COMMIT=$(git -C "$ROOT" rev-parse HEAD 2>/dev/null || echo unknown)
+[ -z "$(git -C "$ROOT" status --porcelain 2>/dev/null)" ] || COMMIT="$COMMIT-dirty"
 mkdir -p "$BUILD"
 if [ -z "$PYTHON" ]; then
   rm -rf "$BUILD/venv"
   "${BASE_PYTHON:-python3}" -m venv "$BUILD/venv"
   PYTHON="$BUILD/venv/bin/python"
-  "$PYTHON" -m pip install -q --upgrade pip
-  "$PYTHON" -m pip install -q "$ROOT[installer]"
+  "$PYTHON" -m pip install -q --require-hashes --no-deps -r "$ROOT/$LOCK"
+  # AWS itself, for its metadata (which distributions it needs, awsapp/licences.py); its
+  # build backend, setuptools, comes from the lock
+  "$PYTHON" -m pip install -q --no-deps --no-index --no-build-isolation "$ROOT"
+  LOCKED=yes
 fi
 if ! "$PYTHON" -c "import PyInstaller" 2>/dev/null; then
   echo "build.sh: PyInstaller is not installed for $PYTHON (pyproject.toml's 'installer'" \
@@ -43,10 +56,21 @@ rm -rf "$DIST/awsapp"
 (cd "$ROOT" && "$PYTHON" -m PyInstaller --noconfirm --clean --log-level WARN \
     --workpath "$BUILD/pyinstaller" --distpath "$DIST" installer/awsapp.spec)
 
+# VTK's and llvmlite's libraries come with their symbol tables (a third of their size);
+# the program never needs them. Only these two: other wheels' libraries (numpy's OpenBLAS)
+# are patched in ways `strip` breaks, which is why the spec keeps strip=False.
+find "$DIST/awsapp/_internal/vtkmodules" "$DIST/awsapp/_internal/llvmlite" -type f \
+    -name "*.so*" -exec strip --strip-unneeded {} +
+
 # what installs the bundle goes into it, so the archive is all the IT person needs
 install -m 755 "$ROOT/installer/linux/install.sh" "$DIST/awsapp/install.sh"
 install -m 644 "$ROOT/installer/linux/awsapp.desktop" "$DIST/awsapp/awsapp.desktop"
 install -m 644 "$ROOT/resources/icons/awsapp.png" "$DIST/awsapp/awsapp.png"
+install -m 644 "$ROOT/installer/sbom-linux-py311.cdx.json" "$DIST/awsapp/sbom.cdx.json"
+# what the bundle is made of, written last so its file list is complete: licences, then
+# resources/build.json (versions, build id, every file)
+"$PYTHON" "$ROOT/installer/manifest.py" --bundle "$DIST/awsapp" --lock "$ROOT/$LOCK" \
+    --commit "$COMMIT" --locked "$LOCKED"
 
 PLATFORM="$(uname -s | tr "[:upper:]" "[:lower:]")-$(uname -m)"  # linux-x86_64
 ARCHIVE="$DIST/awsapp-$VERSION-$PLATFORM.tar.gz"

@@ -44,6 +44,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from awsapp import paths
 from awsapp.engine.settings import PRECISE_SETTINGS, Settings
 from awsapp.records import aws_file
 from awsapp.records.aws_file import PatientDataError
@@ -286,6 +287,10 @@ class MainWindow(QMainWindow):
         self.act_help = action(self.tr("&User guide"), self.show_help,
                                QKeySequence.StandardKey.HelpContents,
                                sp.SP_DialogHelpButton, self.tr("The user guide"))
+        self.act_about = action(self.tr("&About AWS"), self.show_about, "",
+                                sp.SP_MessageBoxInformation,
+                                self.tr("Version, build, models, data folder and licences"))
+        self.act_about.setToolTip(self.act_about.statusTip())  # it has no shortcut
         self.act_exit = action(self.tr("E&xit"), self.close, QKeySequence.StandardKey.Quit,
                                sp.SP_DialogCloseButton, self.tr("Close AWS"))
         self.act_exit.setShortcut(QKeySequence("Ctrl+Q"))
@@ -313,8 +318,9 @@ class MainWindow(QMainWindow):
             act.triggered.connect(lambda _=False, lang=lang: QTimer.singleShot(
                 0, lambda: self.set_language(lang)))
         self._actions = [self.act_new, self.act_open, self.act_save, self.act_save_file,
-                         self.act_print, self.act_compute, self.act_help, self.act_exit,
-                         self.act_demo, self.act_trash, self.act_sync, self.language_actions]
+                         self.act_print, self.act_compute, self.act_help, self.act_about,
+                         self.act_exit, self.act_demo, self.act_trash, self.act_sync,
+                         self.language_actions]
 
         menu = QMenuBar(self)
         self.setMenuBar(menu)  # a rebuild's new menu bar replaces (and deletes) the old
@@ -331,7 +337,9 @@ class MainWindow(QMainWindow):
         menu.addMenu(self.tr("&Compute")).addAction(self.act_compute)
         language_menu = menu.addMenu(self.tr("&Language"))
         language_menu.addActions(self.language_actions.actions())
-        menu.addMenu(self.tr("&Help")).addAction(self.act_help)
+        help_menu = menu.addMenu(self.tr("&Help"))
+        help_menu.addAction(self.act_help)
+        help_menu.addAction(self.act_about)
 
         bar = self.addToolBar(self.tr("Main"))
         self._toolbar = bar
@@ -773,6 +781,16 @@ class MainWindow(QMainWindow):
 
     def show_help(self) -> None:
         HelpDialog(self).exec()
+
+    def show_about(self) -> None:
+        from .about import AboutDialog
+
+        if isinstance(self.db, Database):
+            backups = self.db.backup_dir
+        else:  # the clinic server keeps its own backups; no database: where they would be
+            backups = None if self.db is not None else paths.data_dir() / "backups"
+        self.about = AboutDialog(self, backups=backups)
+        self.about.open()
 
     # --- reactions -------------------------------------------------------------------
     def _add_row(self) -> None:
