@@ -25,6 +25,18 @@ def add_parser(sub) -> None:
     p = sub.add_parser("compute", help="compute one arm's workspace volume",
                        description="Compute one arm's reachable workspace from the sheet's "
                                    "positive RoM magnitudes (degrees).")
+    add_arm_arguments(p)
+    p.add_argument("--rsa", action="store_true",
+                   help="also the relative surface area per quadrant (Kurillo et al.)")
+    p.add_argument("--targets", action="store_true",
+                   help="also which daily-living targets the wrist reaches (awsapp.engine."
+                        "targets: poses of published task kinematics)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=run)
+
+
+def add_arm_arguments(p) -> None:
+    """The arm, its RoM and the model's settings: shared by every command that computes."""
     p.add_argument("--height", required=True, metavar="CM", help="body height in cm")
     p.add_argument("--side", required=True, metavar="left|right")
     for name in ANGLE_OPTIONS:
@@ -52,13 +64,6 @@ def add_parser(sub) -> None:
                    help="angular sweep resolution in degrees (5)")
     p.add_argument("--max-level", default=Settings.max_level, metavar="N")
     p.add_argument("--no-cache", action="store_true", help="neither read nor write the cache")
-    p.add_argument("--rsa", action="store_true",
-                   help="also the relative surface area per quadrant (Kurillo et al.)")
-    p.add_argument("--targets", action="store_true",
-                   help="also which daily-living targets the wrist reaches (awsapp.engine."
-                        "targets: poses of published task kinematics)")
-    p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(run=run)
 
 
 def _float(value, name: str) -> float:
@@ -66,6 +71,20 @@ def _float(value, name: str) -> float:
         return float(value)
     except (TypeError, ValueError):
         raise UsageError(f"{name}: not a number: '{value}'") from None
+
+
+def inputs_from_args(args):
+    """The arm's inputs from the options of add_arm_arguments (UsageError naming a field)."""
+    fields = {name: getattr(args, name) for name in ANGLE_OPTIONS}
+    fields.update(height_cm=args.height, side=args.side, mode=args.mode,
+                  upper_arm_cm=args.upper_arm_cm, forearm_cm=args.forearm_cm,
+                  shoulder_girdle_cm=args.shoulder_girdle_cm)
+    try:
+        return parse_sheet(fields)
+    except InputError as exc:
+        name, message = next(iter(exc.errors.items()))
+        more = f" (and {len(exc.errors) - 1} more)" if len(exc.errors) > 1 else ""
+        raise UsageError(f"{name.replace('_cm', '').replace('_', '-')}: {message}{more}") from None
 
 
 def settings_from_args(args) -> Settings:
@@ -87,16 +106,7 @@ def run(args) -> int:
     from awsapp.engine.volume import MemoryBudgetError
     from awsapp.engine.workspace import compute
 
-    fields = {name: getattr(args, name) for name in ANGLE_OPTIONS}
-    fields.update(height_cm=args.height, side=args.side, mode=args.mode,
-                  upper_arm_cm=args.upper_arm_cm, forearm_cm=args.forearm_cm,
-                  shoulder_girdle_cm=args.shoulder_girdle_cm)
-    try:
-        inputs = parse_sheet(fields)
-    except InputError as exc:
-        name, message = next(iter(exc.errors.items()))
-        more = f" (and {len(exc.errors) - 1} more)" if len(exc.errors) > 1 else ""
-        raise UsageError(f"{name.replace('_cm', '').replace('_', '-')}: {message}{more}") from None
+    inputs = inputs_from_args(args)
     settings = settings_from_args(args)
     try:
         result = compute(inputs, settings, cache=None if args.no_cache else _cache())

@@ -182,6 +182,15 @@ def has_exact_test(settings: Settings) -> bool:
     return settings.model == "shoulder-complex" and settings.girdle != "sweep"
 
 
+def exact_reach_test(inputs: ArmInputs, settings: Settings):
+    """The exact test `test(pts, out)` (left arm, cm, out uint8 1 = reachable) the adaptive
+    method runs, or None for the models that only have the sweep. For measured points, which
+    lie anywhere, not only at the cube corners."""
+    if not has_exact_test(settings):
+        return None
+    return _Problem(inputs, settings, 1).reach_test()
+
+
 @dataclass(frozen=True)
 class Domain:
     """Largest width (degrees) of each swept range, and the girdle's reach."""

@@ -1,0 +1,165 @@
+"""Measured reach against the calculated workspace: the agreement figures.
+
+- inside_share: share of measured points inside the calculated workspace: the engine's
+  exact reachability test where the model has one (every model but the swept girdles),
+  otherwise its occupancy field at least one half (engine.rsa.occupancy_reached), which is
+  good to one cell of the field;
+- coverage: share of the calculated volume within `distance_cm` of a measured point.
+  The default distance is the papers' cube edge criterion (dH + dF) tan 5°, the wrist's
+  displacement for the goniometer's 5° error (2004 paper, eq. 13). Distances are exact, from
+  each cell centre of the occupancy field, so the figure is good to the field's cell;
+- planes: measured outline against the section in the frontal, sagittal and horizontal
+  planes (planes.py);
+- rsa_measured: the relative surface area by the RSA tab's definition (engine.rsa): a
+  direction of the frontal hemisphere counts as reached when a measured point lies at least
+  radius_fraction x reach from the shoulder within RSA_CONE_DEG of it, as the camera studies
+  project the hand path onto the sphere; rsa_model is the engine's own figure.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from awsapp.engine.rsa import QUADRANTS, hemisphere_directions, occupancy_reached
+from awsapp.engine.rsa import relative_surface_area as model_rsa
+from awsapp.engine.volume import exact_reach_test
+
+from .placement import MeasuredReach
+from .planes import compare_plane, plane_points
+
+RSA_CONE_DEG = 10.0
+"""Angular tolerance of the measured RSA: the sector width of the plane comparison. An
+estimate: the camera studies fit a surface to the hand path and give no such figure."""
+RSA_POINTS = 20000
+RSA_RADIUS_FRACTION = 0.95
+
+
+def inside(result, points: np.ndarray) -> np.ndarray:
+    """Which points (cm, the patient's side) lie in the calculated workspace."""
+    test = exact_reach_test(result.inputs, result.settings)
+    if test is None:
+        return occupancy_reached(result.occupancy, points)
+    left = points * np.array([-1.0, 1.0, 1.0]) if result.inputs.side == "right" else points
+    out = np.zeros(len(left), dtype=np.uint8)
+    test(np.ascontiguousarray(left, dtype=np.float64), out)
+    return out.astype(bool)
+
+
+def default_distance_cm(reach_cm: float) -> float:
+    return reach_cm * math.tan(math.radians(5.0))
+
+
+def coverage(occ, points: np.ndarray, distance_cm: float) -> float:
+    """Share of the occupancy's volume whose cell centres lie within distance_cm of a point."""
+    f = np.ascontiguousarray(occ.fraction, dtype=np.float32)
+    total = float(f.sum())
+    if total <= 0 or len(points) == 0:
+        return 0.0
+    lo = occ.origin - distance_cm
+    bucket = np.floor((points - lo) / distance_cm).astype(np.int64)
+    shape = np.array(f.shape) * occ.cell_cm / distance_cm + 3
+    dims = np.ceil(shape).astype(np.int64)
+    keep = np.all((bucket >= 0) & (bucket < dims), axis=1)
+    pts, bucket = points[keep], bucket[keep]
+    key = (bucket[:, 0] * dims[1] + bucket[:, 1]) * dims[2] + bucket[:, 2]
+    order = np.argsort(key, kind="stable")
+    starts = np.searchsorted(key[order], np.arange(dims.prod() + 1))
+    near = _near_volume(f, np.asarray(occ.origin, dtype=np.float64), float(occ.cell_cm),
+                        np.ascontiguousarray(pts[order], dtype=np.float64), starts, dims,
+                        lo, float(distance_cm))
+    return near / total
+
+
+@njit(nogil=True, cache=True)
+def _near_volume(f, origin, cell, pts, starts, dims, lo, d):
+    """Sum of f over cells whose centre lies within d of a point (points bucketed by d)."""
+    near = 0.0
+    d2 = d * d
+    for i in range(f.shape[0]):
+        for j in range(f.shape[1]):
+            for k in range(f.shape[2]):
+                if f[i, j, k] <= 0.0:
+                    continue
+                c0 = origin[0] + (i + 0.5) * cell
+                c1 = origin[1] + (j + 0.5) * cell
+                c2 = origin[2] + (k + 0.5) * cell
+                b0 = int((c0 - lo[0]) // d)
+                b1 = int((c1 - lo[1]) // d)
+                b2 = int((c2 - lo[2]) // d)
+                found = False
+                for a in range(max(0, b0 - 1), min(dims[0], b0 + 2)):
+                    for b in range(max(0, b1 - 1), min(dims[1], b1 + 2)):
+                        for c in range(max(0, b2 - 1), min(dims[2], b2 + 2)):
+                            key = (a * dims[1] + b) * dims[2] + c
+                            for p in range(starts[key], starts[key + 1]):
+                                dx = pts[p, 0] - c0
+                                dy = pts[p, 1] - c1
+                                dz = pts[p, 2] - c2
+                                if dx * dx + dy * dy + dz * dz <= d2:
+                                    found = True
+                                    break
+                            if found:
+                                break
+                        if found:
+                            break
+                    if found:
+                        break
+                if found:
+                    near += f[i, j, k]
+    return near
+
+
+def measured_rsa(points: np.ndarray, shoulder: np.ndarray, reach_cm: float, side: str) -> dict:
+    """Total and per-quadrant RSA of measured points (engine.rsa's quadrants and norm)."""
+    rel = points - shoulder
+    r = np.linalg.norm(rel, axis=1)
+    far = rel[r >= RSA_RADIUS_FRACTION * reach_cm]
+    dirs = hemisphere_directions(RSA_POINTS)
+    hit = np.zeros(len(dirs), dtype=bool)
+    if len(far):
+        unit = far / np.linalg.norm(far, axis=1)[:, None]
+        unit = np.unique(np.round(unit * 200) / 200, axis=0)  # ~0.3° apart: same direction
+        cos_cone = math.cos(math.radians(RSA_CONE_DEG))
+        for start in range(0, len(unit), 2000):
+            hit |= (dirs @ unit[start:start + 2000].T >= cos_cone).any(axis=1)
+    lateral = -1.0 if side == "left" else 1.0
+    out = lateral * dirs[:, 0] > 0
+    above = dirs[:, 2] > 0
+    masks = {"Q1": ~out & above, "Q2": ~out & ~above, "Q3": out & above, "Q4": out & ~above}
+    return {"total": float(hit.mean()),
+            "quadrants": {q: float(np.count_nonzero(hit & masks[q])) / len(dirs)
+                          for q in QUADRANTS},
+            "radius_cm": RSA_RADIUS_FRACTION * reach_cm, "cone_deg": RSA_CONE_DEG}
+
+
+def compare_measured(measured: MeasuredReach, result, distance_cm: float | None = None,
+                     cache=None) -> dict:
+    """Every agreement figure of measured reach against one computed WorkspaceResult."""
+    inputs, settings = result.inputs, result.settings
+    reach = inputs.segments.reach
+    distance = default_distance_cm(reach) if distance_cm is None else float(distance_cm)
+    if not distance > 0:
+        raise ValueError("the coverage distance must be positive")
+    pts = measured.points
+    sections = result.sections()
+    planes = {name: compare_plane(plane_points(pts, measured.planes, result.shoulder_cm, name),
+                                  section, name, inputs.side)
+              for name, section in sections.items()}
+    rsa_model = model_rsa(inputs, settings, n_points=RSA_POINTS,
+                          radius_fraction=RSA_RADIUS_FRACTION, cache=cache)
+    return {
+        "points": int(len(pts)),
+        "frames": measured.frames,
+        "format": measured.source,
+        "inside_share": float(inside(result, pts).mean()),
+        "coverage": coverage(result.occupancy, pts, distance),
+        "coverage_distance_cm": distance,
+        "planes": planes,
+        "rsa_measured": measured_rsa(pts, result.shoulder_cm, reach, inputs.side),
+        "rsa_model": {"total": rsa_model["total"], "quadrants": rsa_model["quadrants"]},
+        "model": settings.model,
+        "side": inputs.side,
+    }
