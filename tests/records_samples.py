@@ -6,6 +6,13 @@ import datetime as dt
 
 from awsapp.records.patient import Patient, Visit
 
+MEASURED = {"file": "Reach trial 3 ščž.c3d", "sha256": "0123456789abcdef" * 4, "format": "c3d",
+            "wrist": ["RSTY", "USTY"], "shoulder": None,
+            "shoulder_offset_cm": [12.5, -3.0, 140.25], "frames": 1200,
+            "points_cm": [[20.5, 30.25, -10.0], [-1e-3, 59.99, 0.0], [22.0, 0.5, -40.125]],
+            "planes": ["frontal", "sagittal", "frontal"]}
+"""A measured reach of a visit (records.measured_data), awkward in name and numbers."""
+
 
 def tricky_patient() -> Patient:
     return Patient(
@@ -20,7 +27,8 @@ def tricky_patient() -> Patient:
             Visit(date=dt.date(2024, 2, 29), flexion=65.5, retroflexion=45, abduction=80,
                   adduction=10, external_rotation=25, internal_rotation=55,
                   elbow_flexion=140, elbow_extension=-10, mode="passive",
-                  notes='Pain at 60°, "sharp"\nline 2 \'quoted\' \\ backslash; tab\there'),
+                  notes='Pain at 60°, "sharp"\nline 2 \'quoted\' \\ backslash; tab\there',
+                  measured=MEASURED),
             Visit(date=None, flexion=None, retroflexion=None, abduction=95.25, adduction=None,
                   external_rotation=None, internal_rotation=None, notes=""),
             Visit(date=dt.date(2025, 12, 31), flexion=180, retroflexion=90, abduction=180,

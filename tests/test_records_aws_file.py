@@ -40,7 +40,7 @@ def test_demo_round_trip_and_readable_json(tmp_path):
     save_patient(demo_patient(), tmp_path / "demo.aws")
     text = (tmp_path / "demo.aws").read_text(encoding="utf-8")
     doc = json.loads(text)
-    assert doc["format"] == "aws-patient" and doc["version"] == aws_file.VERSION == 4
+    assert doc["format"] == "aws-patient" and doc["version"] == aws_file.VERSION == 5
     assert doc["patient"]["visits"][0]["flexion"] == 65  # written as typed, not 65.0
     assert "Lenarčič" in text  # UTF-8, not \u escapes
     assert load_patient(tmp_path / "demo.aws") == demo_patient()
@@ -63,7 +63,7 @@ def test_file_is_private_and_write_is_atomic(tmp_path, monkeypatch):
 
 
 def test_schema_matches_the_loader():
-    schema = json.loads(resource("schema", "aws-patient-4.schema.json").read_text())
+    schema = json.loads(resource("schema", "aws-patient-5.schema.json").read_text())
     defs = schema["$defs"]
     assert set(schema["properties"]) == aws_file._TOP_KEYS
     assert set(defs["patient"]["properties"]) == aws_file._PATIENT_KEYS
@@ -92,7 +92,7 @@ def _set(doc, dotted, value):
 
 
 BAD_VALUES = [
-    ("version", 5, "newer AWS (file version 5)"),
+    ("version", 6, "newer AWS (file version 6)"),
     ("patient.reference", "both", "patient.reference: must be 'healthy' or 'normal'"),
     ("version", "1", "version must be a whole number"),
     ("format", "aws-report", "not an AWS patient file (format is 'aws-report'"),

@@ -70,7 +70,7 @@ def test_form_database_file_database_form_loses_nothing(db, tmp_path):
 BAD_FILES = {
     "truncated": lambda text: text[: len(text) // 2],
     "not JSON": lambda text: "<html>patient</html>",
-    "newer version": lambda text: text.replace('"version": 4', '"version": 7'),
+    "newer version": lambda text: text.replace('"version": 5', '"version": 7'),
     "wrong format": lambda text: text.replace('"aws-patient"', '"aws-other"'),
     "wrong type": lambda text: text.replace('"flexion": 65', '"flexion": "65"'),
     "out of range": lambda text: text.replace('"height_cm": 180', '"height_cm": -180'),

@@ -5,7 +5,7 @@ its size is checked before it is read, it is parsed with the json module only (n
 no eval, nothing in it is executed), and every value is checked for type and range before a
 Patient is built. Writes are atomic (temporary file, fsync, os.replace), so a crash leaves the
 old or the new file, never half of one. Format: resources/schema/README.md and
-resources/schema/aws-patient-4.schema.json.
+resources/schema/aws-patient-5.schema.json.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ import tempfile
 import uuid as _uuid
 from pathlib import Path
 
+from .measured_data import MeasuredDataError, check_measured
 from .patient import (
     REFERENCES,
     ROM_FIELDS,
@@ -32,11 +33,12 @@ from .patient import (
 )
 
 FORMAT = "aws-patient"
-VERSION = 4
+VERSION = 5
 """Version 2 added the patient's `reference` (version-1 files read with 'healthy'); version
 3 its `model` (older files read as 'simplified', the only model the window had) and
 `view_choice` (older files: null, the sheet leads); version 4 `typed`, the text of each cell
-that holds no value (older files: none)."""
+that holds no value (older files: none); version 5 a row's `measured` reach
+(records.measured_data; older files: none)."""
 MAX_FILE_BYTES = 5 * 1024 * 1024
 """Larger files are refused before reading: a real patient is a few kB."""
 MAX_VISITS = 1000
@@ -58,7 +60,7 @@ _DATE_RE = re.compile(r"\d{4}-\d{2}-\d{2}\Z")
 _PATIENT_KEYS = {"uuid", "name", "birth_date", "register_number", "diagnosis", "side",
                  "height_cm", "segments_cm", "notes", "visits", "healthy", "reference",
                  "model", "view_choice", "typed"}
-_VISIT_KEYS = {"date", "mode", "notes", "typed", *ROM_FIELDS}
+_VISIT_KEYS = {"date", "mode", "notes", "typed", "measured", *ROM_FIELDS}
 _TOP_KEYS = {"format", "version", "saved_at", "generator", "patient"}
 
 
@@ -114,6 +116,7 @@ def _visit_dict(visit: Visit, where: str) -> dict:
     data.update({k: _plain(v) for k, v in visit.rom_values().items()})
     data["notes"] = visit.notes
     data["typed"] = dict(visit.typed)
+    data["measured"] = visit.measured
     return data
 
 
@@ -221,8 +224,12 @@ def _visit(data, where: str) -> Visit:
     date = _date(data.get("date"), f"{where}.date")
     typed = _typed(data.get("typed", {}), f"{where}.typed", TYPED_VISIT_KEYS,
                    {**angles, "date": date})
+    try:
+        measured = check_measured(data.get("measured"), f"{where}.measured")
+    except MeasuredDataError as exc:
+        raise PatientDataError(str(exc)) from None
     return Visit(date=date, mode=mode, notes=_text(data, "notes", f"{where}.notes", MAX_NOTES),
-                 typed=typed, **angles)
+                 typed=typed, measured=measured, **angles)
 
 
 def _typed(data, where: str, keys: tuple[str, ...], values: dict) -> dict[str, str]:
@@ -360,7 +367,8 @@ def _cut_off(text: str, exc: json.JSONDecodeError) -> bool:
     """Whether the parser failed only because the text ends early (a truncated file)."""
     rest = text[exc.pos:].rstrip()
     return (not rest or exc.msg.startswith("Unterminated string")
-            or any(word.startswith(rest) for word in ("null", "true", "false")))
+            or any(word.startswith(rest) for word in ("null", "true", "false"))
+            or re.fullmatch(r"[.eE][-+0-9]*", rest) is not None)  # a number cut after "20."
 
 
 def _unique_keys(pairs):

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from . import aws_file, schema
+from .measured_data import check_measured
 from .patient import ROM_FIELDS, Patient, Visit, check_view_choice
 
 DB_NAME = "aws.sqlite3"
@@ -40,7 +41,7 @@ BACKUPS_KEPT = 14
 _PATIENT_COLUMNS = ("uuid", "name", "birth_date", "register_number", "diagnosis", "side",
                     "height_cm", "shoulder_girdle_cm", "upper_arm_cm", "forearm_cm", "notes",
                     "reference", "model", "view_choice", "typed")
-_ROW_COLUMNS = ("date", "mode", *ROM_FIELDS, "notes", "typed")
+_ROW_COLUMNS = ("date", "mode", *ROM_FIELDS, "notes", "typed", "measured")
 
 
 class DatabaseError(Exception):
@@ -752,14 +753,24 @@ def _typed(text: str | None) -> dict[str, str]:
 
 def _row_values(v: Visit) -> tuple:
     return (_iso(v.date), v.mode, *(_float(getattr(v, n)) for n in ROM_FIELDS), v.notes,
-            _typed_json(v.typed))
+            _typed_json(v.typed),
+            None if v.measured is None else json.dumps(v.measured, separators=(",", ":")))
 
 
 def _visit(row) -> Visit:
     data = dict(zip(_ROW_COLUMNS, row, strict=True))
     data["date"] = _date(data["date"])
     data["typed"] = _typed(data["typed"])
+    data["measured"] = _measured(data["measured"])
     return Visit(**data)
+
+
+def _measured(text: str | None) -> dict | None:
+    """The stored measured reach; a damaged one reads as none rather than crash the form."""
+    try:
+        return check_measured(None if text is None else json.loads(text), "measured")
+    except ValueError:
+        return None
 
 
 def patient_from_rows(patient_id: int, row, visits, healthy) -> Patient:

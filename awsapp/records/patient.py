@@ -85,6 +85,8 @@ class Visit:
     # the text of each cell that holds no value: typed but not (yet) valid, such as a
     # refused "190" or "45-50" (keys: ROM_FIELDS and "date"); see TYPED_VISIT_KEYS
     typed: dict[str, str] = field(default_factory=dict)
+    # the measured reach of this row (awsapp.records.measured_data), None: none imported
+    measured: dict | None = None
 
     def rom_values(self) -> dict[str, float | None]:
         return {name: getattr(self, name) for name in ROM_FIELDS}

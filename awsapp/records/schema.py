@@ -127,8 +127,14 @@ V7_STEP = [
     "ALTER TABLE patients ADD COLUMN conflict_of TEXT",
 ]
 
+V8_STEP = [
+    # a row's measured reach (JSON, awsapp.records.measured_data), NULL: none imported
+    "ALTER TABLE visits ADD COLUMN measured TEXT",
+    "ALTER TABLE healthy ADD COLUMN measured TEXT",
+]
+
 MIGRATIONS: dict[int, list[str]] = {2: V2_STEP, 3: V3_STEP, 4: V4_STEP, 5: V5_STEP,
-                                    6: V6_STEP, 7: V7_STEP}
+                                    6: V6_STEP, 7: V7_STEP, 8: V8_STEP}
 """Target version -> the statements that take version - 1 to it."""
 
 LATEST = max(MIGRATIONS)

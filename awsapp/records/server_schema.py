@@ -182,7 +182,14 @@ V3_STEP = [
     "ALTER FUNCTION aws_next_change() SET search_path = pg_catalog, public, pg_temp",
 ]
 
-STEPS: dict[int, list[str]] = {1: V1_STEP, 2: V2_STEP, 3: V3_STEP}
+V4_STEP = [
+    # a row's measured reach (JSON, awsapp.records.measured_data), NULL: none imported;
+    # text as the laptop keeps it, so a patient round-trips byte for byte
+    "ALTER TABLE visits ADD COLUMN measured text",
+    "ALTER TABLE healthy ADD COLUMN measured text",
+]
+
+STEPS: dict[int, list[str]] = {1: V1_STEP, 2: V2_STEP, 3: V3_STEP, 4: V4_STEP}
 """Target version -> the statements that take version - 1 to it."""
 
 LATEST = max(STEPS)

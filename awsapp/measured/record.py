@@ -1,0 +1,48 @@
+"""Between a placed recording and what a visit keeps (records.measured_data).
+
+The visit keeps the placed points, thinned evenly, with the recording's name and SHA-256:
+the patient file is then whole on its own, and the original recording can still be told
+apart from another of the same name.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import numpy as np
+
+from awsapp.records.measured_data import MAX_POINTS, check_measured
+
+from .placement import MeasuredReach
+
+
+def file_sha256(path) -> str:
+    digest = hashlib.sha256()
+    with Path(path).open("rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            digest.update(block)
+    return digest.hexdigest()
+
+
+def record_of(path, measured: MeasuredReach, wrist=None, shoulder=None,
+              shoulder_offset=None) -> dict:
+    """The visit's record of a placed recording (at most MAX_POINTS points, evenly)."""
+    n = len(measured.points)
+    keep = np.unique(np.linspace(0, n - 1, min(n, MAX_POINTS)).round().astype(int))
+    record = {
+        "file": Path(path).name, "sha256": file_sha256(path), "format": measured.source,
+        "wrist": list(wrist or []), "shoulder": shoulder,
+        "shoulder_offset_cm": None if shoulder_offset is None
+        else [float(v) for v in shoulder_offset],
+        "frames": measured.frames,
+        "points_cm": np.round(measured.points[keep], 2).tolist(),
+        "planes": None if measured.planes is None else measured.planes[keep].tolist()}
+    return check_measured(record, "measured")
+
+
+def reach_of(record: dict) -> MeasuredReach:
+    """The placed points a visit keeps, ready for compare.compare_measured."""
+    planes = None if record["planes"] is None else np.asarray(record["planes"])
+    return MeasuredReach(np.asarray(record["points_cm"], dtype=np.float64), planes,
+                         record["frames"], record["format"])
