@@ -1,6 +1,7 @@
 """Measured reach against the calculated workspace (issue 17): readers, frame, agreement."""
 
 import json
+import re
 
 import c3d
 import numpy as np
@@ -252,3 +253,67 @@ def test_ten_million_frames_are_refused_before_they_are_read(tmp_path, monkeypat
     rows.write_text("x_cm,y_cm,z_cm\n" + "-10,30,-20\n" * 51)
     with pytest.raises(MeasuredFileError, match="more than the 50"):
         readers.read_recording(rows)
+
+
+def test_a_visits_record_keeps_its_points_through_the_file(tmp_path):
+    """record_of keeps the placed points (thinned to MAX_POINTS) and the file's checksum;
+    the .aws file carries them; a damaged checksum is refused there."""
+    import hashlib
+
+    from awsapp.measured.record import reach_of, record_of
+    from awsapp.records import aws_file
+    from awsapp.records.demo import demo_patient
+    from awsapp.records.measured_data import MAX_POINTS
+
+    inputs = arm("W_L1")
+    pts = fk_points(inputs, Settings(), n=8000)
+    path = tmp_path / "reach.csv"
+    np.savetxt(path, pts, delimiter=",", header="x_cm,y_cm,z_cm", comments="")
+    placed = load_measured(path, "left", inputs.segments.shoulder_girdle, inputs.segments.reach)
+    record = record_of(path, placed)
+    assert record["sha256"] == hashlib.sha256(path.read_bytes()).hexdigest()
+    assert len(record["points_cm"]) == MAX_POINTS < len(pts) == record["frames"]
+    patient = demo_patient()
+    patient.visits[0].measured = record
+    back = aws_file.loads(aws_file.dumps(patient))
+    assert back == patient
+    kept = reach_of(back.visits[0].measured)
+    assert np.allclose(kept.points, pts[np.linspace(0, len(pts) - 1, MAX_POINTS).round()
+                                        .astype(int)], atol=0.006)
+    doc = aws_file.to_document(patient)
+    doc["patient"]["visits"][0]["measured"]["sha256"] = "xyz"
+    with pytest.raises(aws_file.PatientDataError, match=r"visits\[0\].measured.sha256"):
+        aws_file.from_document(doc)
+    doc["version"] = 4  # an older file has no measured reach, and still reads
+    del doc["patient"]["visits"][0]["measured"]
+    assert aws_file.from_document(doc).visits[0].measured is None
+
+
+@pytest.mark.parametrize("lang, heading, inside", [
+    ("en", "Measured reach against the calculated workspace, V1",
+     "Measured points inside the calculated workspace"),
+    ("sl", "Izmerjeni doseg ob izračunanem delovnem prostoru, V1",
+     "Izmerjene točke znotraj izračunanega delovnega prostora"),
+])
+def test_the_report_shows_the_measured_page(tmp_path, lang, heading, inside):
+    from awsapp.measured.record import reach_of, record_of
+    from awsapp.records.demo import demo_patient
+    from awsapp.report.build import build_report
+    from tests.report_helpers import pdf_text
+
+    patient = demo_patient()
+    inputs = patient.visit_inputs(patient.visits[0])
+    path = tmp_path / "reach.csv"
+    np.savetxt(path, fk_points(inputs, Settings(), n=3000), delimiter=",",
+               header="x_cm,y_cm,z_cm", comments="")
+    placed = load_measured(path, "left", inputs.segments.shoulder_girdle, inputs.segments.reach)
+    patient.visits[0].measured = record_of(path, placed)
+    expected = compare_measured(reach_of(patient.visits[0].measured),
+                                compute(inputs, Settings(model=patient.model)))
+    pdf = build_report(patient, tmp_path / "r.pdf", visits=[0], lang=lang, training=False)
+    text = " ".join(pdf_text(pdf).split())
+    assert heading in text and inside in text and "reach.csv" in text
+    pct = f"{100 * expected['inside_share']:.0f} %"
+    assert re.search(re.escape(inside) + r"\s*" + re.escape(pct), text)  # a cell may wrap
+    dice = f"{expected['planes']['sagittal']['dice']:.2f}"
+    assert "Dice " + (dice if lang == "en" else dice.replace(".", ",")) in text

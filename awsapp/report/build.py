@@ -40,6 +40,7 @@ from . import formatting as fmt
 from .chart import volume_chart
 from .envelopes import render_views
 from .fonts import BOLD, REGULAR
+from .measured_page import measured_blocks
 from .reasons import reason_text
 from .rsa_table import rsa_block, rsa_rows
 from .sections import PLANES, anatomical_outlines, section_drawing, section_range
@@ -236,6 +237,7 @@ def _story(patient: Patient, summary: Summary, width: float, folder: Path, st: d
         story.append(KeepTogether(_sections_block(layers, width, st, s)
                                   + [Spacer(1, 1 * mm), _legend(layers, width, st)]))
         progress(0.7, "sections")
+    story += measured_blocks(summary, width, st, s)
 
     advice = gains_for(summary) if training else None
     progress(0.8, "training")

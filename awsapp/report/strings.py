@@ -158,6 +158,30 @@ EN = {
     "envelopes_note_alone": "The {side_of} arm's workspace at the chosen visits.",
     "anterior": "Anterior view",
     "posterior": "Posterior view",
+    "measured_heading": "Measured reach against the calculated workspace, {visit}",
+    "measured_source": "Recording {file} (SHA-256 {sha}...), wrist points in the model's frame.",
+    "measured_label": "Measured",
+    "measured_model": "{visit}, calculated",
+    "measured_col_figure": "Agreement",
+    "measured_col_value": "Value",
+    "measured_points": "Points",
+    "measured_points_value": "{points} (of {frames} frames)",
+    "measured_inside": "Measured points inside the calculated workspace",
+    "measured_coverage": "Calculated volume within {distance} cm of a measured point",
+    "measured_rsa": "Relative surface area (RSA)",
+    "measured_rsa_value": "measured {measured}, model {model}",
+    "measured_plane_value": "Dice {dice}; largest gap {gap} cm, {direction} ({kind})",
+    "measured_no_points": "no measured points in this plane",
+    "measured_note": "Outlines: in each 10° sector around the shoulder the farthest measured "
+                     "point (black) and the farthest calculated section cell. Dice is the "
+                     "overlap of the two areas (1: the same). The largest gap is where one "
+                     "outline lies farthest beyond the other, as the 2007 paper reports its "
+                     "disagreement by direction.",
+    "direction_words": {"superior": "superior", "inferior": "inferior",
+                        "anterior": "anterior", "posterior": "posterior",
+                        "medial": "medial", "lateral": "lateral"},
+    "gap_kinds": {"measured beyond": "measured beyond the model",
+                  "model beyond": "model beyond the measured"},
     "sections_heading": "Cross-sections through the shoulder",
     "sections_note": "Planes through the glenohumeral centre; distances in cm from it.",
     "frontal": "Frontal plane",
@@ -385,6 +409,31 @@ SL = {
     "envelopes_note_alone": "Delovni prostor {side_of} roke ob izbranih obiskih.",
     "anterior": "Pogled od spredaj",
     "posterior": "Pogled od zadaj",
+    "measured_heading": "Izmerjeni doseg ob izračunanem delovnem prostoru, {visit}",
+    "measured_source": "Posnetek {file} (SHA-256 {sha}...), točke zapestja v koordinatah "
+                       "modela.",
+    "measured_label": "Izmerjeno",
+    "measured_model": "{visit}, izračunano",
+    "measured_col_figure": "Ujemanje",
+    "measured_col_value": "Vrednost",
+    "measured_points": "Točke",
+    "measured_points_value": "{points} (od {frames} slik)",
+    "measured_inside": "Izmerjene točke znotraj izračunanega delovnega prostora",
+    "measured_coverage": "Izračunana prostornina do {distance} cm od izmerjene točke",
+    "measured_rsa": "Relativna površina (RSA)",
+    "measured_rsa_value": "izmerjena {measured}, model {model}",
+    "measured_plane_value": "Dice {dice}; največja razlika {gap} cm, {direction} ({kind})",
+    "measured_no_points": "v tej ravnini ni izmerjenih točk",
+    "measured_note": "Obrisi: v vsakem izseku 10° okoli rame najbolj oddaljena izmerjena "
+                     "točka (črno) in najbolj oddaljena celica izračunanega prereza. Dice je "
+                     "prekrivanje obeh površin (1: enaki). Največja razlika je tam, kjer en "
+                     "obris najbolj sega čez drugega, kot članek iz leta 2007 poroča o "
+                     "neujemanju po smeri.",
+    "direction_words": {"superior": "superiorno", "inferior": "inferiorno",
+                        "anterior": "anteriorno", "posterior": "posteriorno",
+                        "medial": "medialno", "lateral": "lateralno"},
+    "gap_kinds": {"measured beyond": "izmerjeno sega čez model",
+                  "model beyond": "model sega čez izmerjeno"},
     "sections_heading": "Prerezi skozi ramo",
     "sections_note": "Ravnine skozi središče glenohumeralnega sklepa; razdalje v cm od "
                      "središča.",
