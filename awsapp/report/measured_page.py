@@ -18,7 +18,6 @@ from awsapp.measured.record import reach_of
 
 from . import formatting as fmt
 from .colours import NORMAL_COLOUR, visit_colour
-from .columns import fit_widths
 from .sections import PLANES, anatomical_outlines, section_drawing, section_range
 from .styles import grid_table_style
 from .summary import Layer, Summary
@@ -93,9 +92,11 @@ def _block(row, record: dict, data: dict, width: float, st: dict, s: dict) -> li
         figures.append([s[plane], s["measured_plane_value"].format(
             dice=fmt.number(p["dice"], 2, s), gap=fmt.number(p["largest_gap_cm"], 1, s),
             direction=words, kind=s["gap_kinds"][p["gap_kind"]])])
-    figures.insert(0, [s["measured_col_figure"], s["measured_col_value"]])
-    table = Table(figures, colWidths=fit_widths(figures, [0.35, 0.65], width))
-    table.setStyle(TableStyle(grid_table_style(1, len(figures) - 1)))
+    cells = [[s["measured_col_figure"], s["measured_col_value"]]]
+    cells += [[Paragraph(escape(a), st["cell"]), Paragraph(escape(b), st["cell"])]
+              for a, b in figures]  # the long labels wrap in their cells
+    table = Table(cells, colWidths=[0.42 * width, 0.58 * width])
+    table.setStyle(TableStyle(grid_table_style(1, len(figures))))
     source = s["measured_source"].format(file=record["file"], sha=record["sha256"][:12])
     return [Paragraph(s["measured_heading"].format(visit=row.label), st["h2"]),
             Paragraph(escape(source), st["small"]), Spacer(1, 1.5 * mm), grid,
