@@ -59,6 +59,7 @@ from .graphics import GraphicsControls, ViewPanel
 from .header import ArmLine, HeaderForm, side_text
 from .help import HelpDialog
 from .jobs import RowOutcome, compare_rows, surface_of_row
+from .measured import ImportDialog, MeasuredBox, import_measured, measured_of_row
 from .patients import PatientListDialog, aws_filter
 from .report_job import ReportJob
 from .results import NORMAL_KEY, RowResults
@@ -117,6 +118,8 @@ class MainWindow(QMainWindow):
         self.tasks = TaskRunner(self)
         self.runner = self.tasks.lane("rows")
         self._surfaces: dict[str, tuple[RowOutcome, dict]] = {}  # key -> (outcome, its RSA)
+        # key -> (outcome, the row's measured record, its agreement figures)
+        self._measured: dict[str, tuple[RowOutcome, dict, dict]] = {}
         self._training_for = None  # the RowOutcome whose training gains are shown or coming
         self._build_form()
         self.results = RowResults(self.table, self._context, self.runner,
@@ -169,6 +172,7 @@ class MainWindow(QMainWindow):
         self.comparison = ComparisonBox()
         self.training = TrainingBox()
         self.surface = SurfaceBox()
+        self.measured = MeasuredBox()
 
         header_box = QGroupBox(self.tr("Patient"))
         QVBoxLayout(header_box).addWidget(self.header)
@@ -199,6 +203,10 @@ class MainWindow(QMainWindow):
         self.compare_tabs.setTabToolTip(2, self.tr(
             "Relative surface area per quadrant (Kurillo et al.), for comparison with "
             "camera-based studies"))
+        self.compare_tabs.addTab(self.measured, self.tr("Measured"))
+        self.compare_tabs.setTabToolTip(3, self.tr(
+            "Measured reach of a row against its calculated workspace (File, Import measured "
+            "reach)"))
         blocks = QWidget()
         column = QVBoxLayout(blocks)
         column.setContentsMargins(0, 0, 0, 0)
@@ -300,6 +308,10 @@ class MainWindow(QMainWindow):
                 act.setEnabled(False)
                 act.setToolTip(self.tr("The patient database could not be opened (see the "
                                        "status bar)"))
+        self.act_import_measured = QAction(self.tr("Import &measured reach…"), self)
+        self.act_import_measured.setStatusTip(self.tr(
+            "Add a motion-capture recording or a traced outline (C3D, TRC, CSV) to a row"))
+        self.act_import_measured.triggered.connect(self.import_measured_reach)
         self.act_demo = QAction(self.tr("Open the &demo patient"), self)
         self.act_demo.triggered.connect(self.open_demo)
         if self.report.is_running():  # a rebuild while a report is being made
@@ -313,7 +325,8 @@ class MainWindow(QMainWindow):
                 0, lambda: self.set_language(lang)))
         self._actions = [self.act_new, self.act_open, self.act_save, self.act_save_file,
                          self.act_print, self.act_compute, self.act_help, self.act_exit,
-                         self.act_demo, self.act_trash, self.act_sync, self.language_actions]
+                         self.act_demo, self.act_trash, self.act_sync,
+                         self.act_import_measured, self.language_actions]
 
         menu = QMenuBar(self)
         self.setMenuBar(menu)  # a rebuild's new menu bar replaces (and deletes) the old
@@ -321,6 +334,7 @@ class MainWindow(QMainWindow):
         for act in (self.act_new, self.act_open, self.act_save, self.act_save_file,
                     self.act_print):
             file_menu.addAction(act)
+        file_menu.addAction(self.act_import_measured)
         file_menu.addSeparator()
         file_menu.addAction(self.act_sync)
         file_menu.addAction(self.act_trash)
@@ -402,6 +416,10 @@ class MainWindow(QMainWindow):
         train.failed.connect(lambda _key, message: self.training.show_failed(message))
         train.progress.connect(lambda _key, f: self.training.show_progress(f))
         self.tasks.lane("rsa").finished.connect(self._on_surface)
+        measured = self.tasks.lane("measured")
+        measured.finished.connect(self._on_measured)
+        measured.refused.connect(lambda _key, message: self._measured_failed(message))
+        measured.failed.connect(lambda _key, message: self._measured_failed(message))
         self.table.rows_changed.connect(self._refresh_row_keys)
         self.table.focus_chain_changed.connect(self._chain_tabs)
         self.header.birth_date.editingFinished.connect(self._birth_date_done)
@@ -423,6 +441,8 @@ class MainWindow(QMainWindow):
         self.results.reset()
         self.tasks.lane("rsa").cancel_all()
         self._surfaces.clear()
+        self.tasks.lane("measured").cancel_all()
+        self._measured.clear()
         self.session.load(patient)
         self._show_save_state()
         self._show_demo_hint()
@@ -821,6 +841,7 @@ class MainWindow(QMainWindow):
     def _row_changed(self, key: str) -> None:
         """A row's result came, went or went stale: redo only what shows that row."""
         self._update_surface(key)
+        self._update_measured(key)
         if key in self.controls.selected() or key in self.comparison.keys():
             self._results_changed()
 
@@ -844,6 +865,57 @@ class MainWindow(QMainWindow):
         self.surface.show_rows([(k, self._surfaces[k][1]) for k in self._row_keys()
                                 if k in self._surfaces
                                 and self._surfaces[k][0] is self.results.outcome(k)])
+
+    # --- measured reach --------------------------------------------------------------
+    def import_measured_reach(self) -> None:
+        """File ▸ Import measured reach…: a recording for a row that has a current result
+        (its arm places the points); read, placed and compared in a worker."""
+        keys = [row.key for row in self.table.rows() if self.results.outcome(row.key)]
+        if not keys:
+            self.statusBar().showMessage(self.tr("Compute a row first: measured reach is "
+                                                 "compared with a row's workspace"), 8000)
+            return
+        dialog = ImportDialog(keys, self)
+        if dialog.exec() != ImportDialog.DialogCode.Accepted:
+            return
+        key, path, wrist, shoulder, offset = dialog.choice()
+        if not path:
+            return
+        self.tasks.lane("measured").start(key, import_measured, self.results.outcome(key),
+                                          path, wrist, shoulder, offset)
+
+    def _update_measured(self, key: str) -> None:
+        outcome = self.results.outcome(key)
+        record = None if key == NORMAL_KEY else self.table.row(key).measured
+        known = self._measured.get(key)
+        if outcome is None or record is None:
+            self.tasks.lane("measured").cancel(key)
+            self._measured.pop(key, None)
+        elif known is None or known[0] is not outcome or known[1] is not record:
+            self.tasks.lane("measured").start(key, measured_of_row, outcome, record)
+        self._show_measured()
+
+    def _on_measured(self, key, answer: tuple) -> None:
+        outcome, record, _figures = answer
+        if outcome is not self.results.outcome(key):
+            return
+        row = self.table.row(key)
+        if row.measured is not record:  # a new import: the row keeps it, and it is saved
+            row.measured = record
+            self._mark_dirty()
+            self.autosave()
+        self._measured[key] = answer
+        self._show_measured()
+        self.compare_tabs.setCurrentWidget(self.measured)
+
+    def _measured_failed(self, message: str) -> None:
+        self.statusBar().showMessage(message, 15000)
+        self.measured.note.setText(message)
+
+    def _show_measured(self) -> None:
+        self.measured.show_rows([(k, self._measured[k][2]) for k in self._row_keys()
+                                 if k in self._measured
+                                 and self._measured[k][0] is self.results.outcome(k)])
 
     def _results_changed(self) -> None:
         self._update_comparison()

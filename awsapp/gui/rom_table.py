@@ -69,6 +69,8 @@ class RomRow(QWidget):
         super().__init__(parent)
         self.key = key
         self.healthy = healthy
+        # the row's measured reach (records.measured_data): no cell shows it, the row keeps it
+        self.measured: dict | None = None
         lay = QHBoxLayout(self)
         lay.setContentsMargins(0, 1, 0, 1)
         lay.setSpacing(SPACING)
@@ -154,6 +156,7 @@ class RomRow(QWidget):
         """Fill the row from a stored visit (None clears it): each cell's value, or the text
         kept where it had none; emits no `edited`."""
         typed = visit.typed if visit else {}
+        self.measured = visit.measured if visit else None
         self.blockSignals(True)
         try:
             for name, edit in self.edits.items():
@@ -184,7 +187,7 @@ class RomRow(QWidget):
             if date is None and self.date.text().strip():
                 typed["date"] = self.date.text()
         return Visit(date=date, mode=self.mode.currentData(), typed=typed,
-                     **{name: numbers.get(name) for name in ROM_FIELDS})
+                     measured=self.measured, **{name: numbers.get(name) for name in ROM_FIELDS})
 
 
 def _header_label(text: str, width: int | None, tooltip: str = "") -> QLabel:

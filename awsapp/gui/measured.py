@@ -1,0 +1,159 @@
+"""Measured reach in the window: File ▸ Import measured reach… and the "Measured" tab.
+
+The dialog asks which row the recording belongs to, the file, and how the wrist and the
+shoulder are found (awsapp.measured.placement). Reading, placing and comparing run in
+workers (`import_measured`, `measured_of_row`); the row keeps the record
+(records.measured_data) and the tab lays out each row's agreement figures.
+"""
+
+from __future__ import annotations
+
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import (
+    QComboBox,
+    QDialog,
+    QDialogButtonBox,
+    QFileDialog,
+    QFormLayout,
+    QHBoxLayout,
+    QHeaderView,
+    QLabel,
+    QLineEdit,
+    QPushButton,
+    QTableWidget,
+    QTableWidgetItem,
+    QVBoxLayout,
+    QWidget,
+)
+
+from .i18n import number
+from .tasks import Refused
+
+COLUMNS = ("inside", "coverage", "frontal", "sagittal", "horizontal", "rsa")
+
+
+def import_measured(state, outcome, path: str, wrist: str, shoulder: str, offset: str
+                    ) -> tuple[object, dict, dict]:
+    """Task: read and place a recording for a row's computed arm, and compare it.
+    Returns (outcome, record, figures); a file that cannot be placed is Refused."""
+    from awsapp.measured.placement import load_measured, parse_markers, parse_offset
+    from awsapp.measured.readers import MeasuredFileError
+    from awsapp.measured.record import record_of
+
+    seg = outcome.inputs.segments
+    try:
+        markers = parse_markers(wrist.strip() or None)
+        at = parse_offset(offset.strip() or None)
+        placed = load_measured(path, outcome.inputs.side, seg.shoulder_girdle, seg.reach,
+                               wrist=markers, shoulder=shoulder.strip() or None,
+                               shoulder_offset=at)
+    except MeasuredFileError as exc:
+        raise Refused(str(exc)) from None
+    record = record_of(path, placed, markers, shoulder.strip() or None, at)
+    return outcome, record, measured_of_row(state, outcome, record)[2]
+
+
+def measured_of_row(state, outcome, record: dict) -> tuple[object, dict, dict]:
+    """Task: a row's agreement figures for the record it keeps."""
+    from awsapp.measured.compare import compare_measured
+    from awsapp.measured.record import reach_of
+
+    return outcome, record, compare_measured(reach_of(record), outcome.result)
+
+
+class ImportDialog(QDialog):
+    """Which row, which file, which markers."""
+
+    def __init__(self, keys: list[str], parent=None):
+        super().__init__(parent)
+        self.setWindowTitle(self.tr("Import measured reach"))
+        form = QFormLayout(self)
+        self.row = QComboBox(objectName="measured_row")
+        self.row.addItems(keys)
+        form.addRow(self.tr("Row"), self.row)
+        line = QHBoxLayout()
+        self.path = QLineEdit(objectName="measured_path")
+        browse = QPushButton(self.tr("Browse…"))
+        browse.clicked.connect(self._browse)
+        line.addWidget(self.path, 1)
+        line.addWidget(browse)
+        form.addRow(self.tr("Recording"), line)
+        self.wrist = QLineEdit(objectName="measured_wrist")
+        self.wrist.setPlaceholderText(self.tr("e.g. RSTY,USTY (empty: the file's only point)"))
+        form.addRow(self.tr("Wrist marker(s)"), self.wrist)
+        self.shoulder = QLineEdit(objectName="measured_shoulder")
+        self.shoulder.setPlaceholderText(self.tr("empty: points already in the model's frame"))
+        form.addRow(self.tr("Shoulder marker"), self.shoulder)
+        self.offset = QLineEdit(objectName="measured_offset")
+        self.offset.setPlaceholderText(self.tr("or the shoulder at X,Y,Z in the file, cm"))
+        form.addRow(self.tr("Shoulder offset"), self.offset)
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok
+                                   | QDialogButtonBox.StandardButton.Cancel)
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        form.addRow(buttons)
+
+    def _browse(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(
+            self, self.tr("Measured reach"), "",
+            self.tr("Measured reach (*.c3d *.trc *.csv)"))
+        if path:
+            self.path.setText(path)
+
+    def choice(self) -> tuple[str, str, str, str, str]:
+        return (self.row.currentText(), self.path.text().strip(), self.wrist.text(),
+                self.shoulder.text(), self.offset.text())
+
+
+class MeasuredBox(QWidget):
+    """The "Measured" tab: one line per row with measured reach and a current result."""
+
+    def __init__(self, parent=None):
+        super().__init__(parent)
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(4, 4, 4, 4)
+        self.table = QTableWidget(0, len(COLUMNS), objectName="measured_table")
+        self.table.setHorizontalHeaderLabels([
+            self.tr("In"), self.tr("Cov."), self.tr("Fr."), self.tr("Sag."), self.tr("Hor."),
+            self.tr("RSA")])
+        tips = [self.tr("Share of measured points inside the calculated workspace"),
+                self.tr("Share of the calculated volume near a measured point"),
+                self.tr("Frontal plane: Dice (1: the same outline)"),
+                self.tr("Sagittal plane: Dice (1: the same outline)"),
+                self.tr("Horizontal plane: Dice (1: the same outline)"),
+                self.tr("Relative surface area, measured / model")]
+        for i, tip in enumerate(tips):
+            self.table.horizontalHeaderItem(i).setToolTip(tip)
+        self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
+        self.table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
+        self.table.setSelectionMode(QTableWidget.SelectionMode.NoSelection)
+        self.table.verticalHeader().setDefaultSectionSize(20)
+        self.note = QLabel(self.tr("File ▸ Import measured reach… adds a recording to a row; "
+                                   "the report shows the three planes."),
+                           objectName="measured_note")
+        self.note.setWordWrap(True)
+        lay.addWidget(self.table, 1)
+        lay.addWidget(self.note)
+
+    def show_rows(self, rows: list[tuple[str, dict]]) -> None:
+        """One line per (row key, compare_measured figures), in the order given."""
+        self.table.setRowCount(len(rows))
+        self.table.setVerticalHeaderLabels([key for key, _ in rows])
+        for r, (_key, data) in enumerate(rows):
+            planes = data["planes"]
+            values = [number(100 * data["inside_share"], ".0f") + " %",
+                      number(100 * data["coverage"], ".0f") + " %"]
+            values += ["–" if planes[p]["dice"] is None else number(planes[p]["dice"], ".2f")
+                       for p in ("frontal", "sagittal", "horizontal")]
+            values.append(number(data["rsa_measured"]["total"], ".2f") + " / "
+                          + number(data["rsa_model"]["total"], ".2f"))
+            for c, text in enumerate(values):
+                item = QTableWidgetItem(text)
+                item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+                self.table.setItem(r, c, item)
+
+    def values(self) -> dict[str, list[str]]:
+        """What the table shows: row key -> its cells as text (for tests)."""
+        return {self.table.verticalHeaderItem(r).text():
+                [self.table.item(r, c).text() for c in range(self.table.columnCount())]
+                for r in range(self.table.rowCount())}
