@@ -59,6 +59,10 @@ SAME_IN_BOTH = {
     "Add.": "sheet abbreviation of addukcija, the same in Slovenian",
     "{name} — {title}": "only arranges two translated parts",
     "RSA": "the literature's abbreviation of relative surface area (Kurillo et al.)",
+    "Fr.": "the Measured tab's abbreviation of frontal (frontalna), the same in Slovenian",
+    "Sag.": "the Measured tab's abbreviation of sagittal (sagitalna), the same in Slovenian",
+    "Hor.": "the Measured tab's abbreviation of horizontal (horizontalna), the same in "
+            "Slovenian",
 }
 """Messages whose Slovenian text is the English one, each with the reason."""
 

@@ -373,6 +373,57 @@
     </message>
 </context>
 <context>
+    <name>ImportDialog</name>
+    <message>
+        <source>Import measured reach</source>
+        <translation>Uvoz izmerjenega dosega</translation>
+    </message>
+    <message>
+        <source>Row</source>
+        <translation>Vrstica</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Prebrskaj …</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Posnetek</translation>
+    </message>
+    <message>
+        <source>e.g. RSTY,USTY (empty: the file&apos;s only point)</source>
+        <translation>npr. RSTY,USTY (prazno: edina točka v datoteki)</translation>
+    </message>
+    <message>
+        <source>Wrist marker(s)</source>
+        <translation>Označevalec zapestja</translation>
+    </message>
+    <message>
+        <source>empty: points already in the model&apos;s frame</source>
+        <translation>prazno: točke so že v koordinatah modela</translation>
+    </message>
+    <message>
+        <source>Shoulder marker</source>
+        <translation>Označevalec rame</translation>
+    </message>
+    <message>
+        <source>or the shoulder at X,Y,Z in the file, cm</source>
+        <translation>ali rama pri X,Y,Z v datoteki, cm</translation>
+    </message>
+    <message>
+        <source>Shoulder offset</source>
+        <translation>Položaj rame</translation>
+    </message>
+    <message>
+        <source>Measured reach</source>
+        <translation>Izmerjeni doseg</translation>
+    </message>
+    <message>
+        <source>Measured reach (*.c3d *.trc *.csv)</source>
+        <translation>Izmerjeni doseg (*.c3d *.trc *.csv)</translation>
+    </message>
+</context>
+<context>
     <name>InputError</name>
     <message>
         <source>Fl.</source>
@@ -616,6 +667,14 @@
         <translation>Relativna površina po kvadrantih (Kurillo in sod.), za primerjavo s študijami, merjenimi s kamero</translation>
     </message>
     <message>
+        <source>Measured</source>
+        <translation>Izmerjeno</translation>
+    </message>
+    <message>
+        <source>Measured reach of a row against its calculated workspace (File, Import measured reach)</source>
+        <translation>Izmerjeni doseg vrstice ob njenem izračunanem delovnem prostoru (Datoteka, Uvozi izmerjeni doseg)</translation>
+    </message>
+    <message>
         <source>This is the demo patient of the 2004 paper. File ▸ New starts a real one.</source>
         <translation>To je predstavitveni pacient iz članka iz leta 2004. Datoteka ▸ Nov začne pravega.</translation>
     </message>
@@ -706,6 +765,14 @@
     <message>
         <source>The patient database could not be opened (see the status bar)</source>
         <translation>Baze pacientov ni bilo mogoče odpreti (glejte vrstico stanja)</translation>
+    </message>
+    <message>
+        <source>Import &amp;measured reach…</source>
+        <translation>Uvozi iz&amp;merjeni doseg …</translation>
+    </message>
+    <message>
+        <source>Add a motion-capture recording or a traced outline (C3D, TRC, CSV) to a row</source>
+        <translation>Vrstici dodaj posnetek zajema gibanja ali narisan obris (C3D, TRC, CSV)</translation>
     </message>
     <message>
         <source>Open the &amp;demo patient</source>
@@ -844,6 +911,10 @@ Podrobnosti: {0}</translation>
         <translation>Poročilo je pripravljeno</translation>
     </message>
     <message>
+        <source>Compute a row first: measured reach is compared with a row&apos;s workspace</source>
+        <translation>Najprej izračunajte vrstico: izmerjeni doseg se primerja z delovnim prostorom vrstice</translation>
+    </message>
+    <message>
         <source>{key}  normal arm (AAOS)</source>
         <translation>{key}  normalna roka (AAOS)</translation>
     </message>
@@ -866,6 +937,61 @@ Podrobnosti: {0}</translation>
     <message>
         <source>Language: {0} (not kept for the next start: {1})</source>
         <translation>Jezik: {0} (ni shranjen za naslednji zagon: {1})</translation>
+    </message>
+</context>
+<context>
+    <name>MeasuredBox</name>
+    <message>
+        <source>In</source>
+        <translation>Zn.</translation>
+    </message>
+    <message>
+        <source>Cov.</source>
+        <translation>Pokr.</translation>
+    </message>
+    <message>
+        <source>Fr.</source>
+        <translation>Fr.</translation>
+    </message>
+    <message>
+        <source>Sag.</source>
+        <translation>Sag.</translation>
+    </message>
+    <message>
+        <source>Hor.</source>
+        <translation>Hor.</translation>
+    </message>
+    <message>
+        <source>RSA</source>
+        <translation>RSA</translation>
+    </message>
+    <message>
+        <source>Share of measured points inside the calculated workspace</source>
+        <translation>Delež izmerjenih točk znotraj izračunanega delovnega prostora</translation>
+    </message>
+    <message>
+        <source>Share of the calculated volume near a measured point</source>
+        <translation>Delež izračunane prostornine blizu izmerjene točke</translation>
+    </message>
+    <message>
+        <source>Frontal plane: Dice (1: the same outline)</source>
+        <translation>Frontalna ravnina: Dice (1: enak obris)</translation>
+    </message>
+    <message>
+        <source>Sagittal plane: Dice (1: the same outline)</source>
+        <translation>Sagitalna ravnina: Dice (1: enak obris)</translation>
+    </message>
+    <message>
+        <source>Horizontal plane: Dice (1: the same outline)</source>
+        <translation>Horizontalna ravnina: Dice (1: enak obris)</translation>
+    </message>
+    <message>
+        <source>Relative surface area, measured / model</source>
+        <translation>Relativna površina, izmerjena / model</translation>
+    </message>
+    <message>
+        <source>File ▸ Import measured reach… adds a recording to a row; the report shows the three planes.</source>
+        <translation>Datoteka ▸ Uvozi izmerjeni doseg … doda posnetek vrstici; poročilo pokaže tri ravnine.</translation>
     </message>
 </context>
 <context>
