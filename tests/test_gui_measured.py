@@ -1,6 +1,6 @@
 """Measured reach in the window: File ▸ Import measured reach… adds a recording to a row,
-the Measured tab shows its figures, the row keeps it through a save, and a file that cannot
-be placed is refused with its reason."""
+the Measured tab shows its figures, the 3-D view draws its points, the row keeps it through
+a save, and a file that cannot be placed is refused with its reason."""
 
 from __future__ import annotations
 
@@ -42,6 +42,9 @@ def test_import_shows_the_figures_and_the_row_keeps_them(qtbot, db_window, db, m
     assert shown[0] == f"{100 * expected['inside_share']:.0f} %" and shown[0] != "0 %"
     assert shown[3] == f"{expected['planes']['sagittal']['dice']:.2f}"
     assert w.compare_tabs.currentWidget() is w.measured
+    assert "V1" in w.controls.selected()  # drawn: the measured points lie over its envelope
+    qtbot.waitUntil(lambda: any(name.startswith("measured-") for name in w.view.plotter.actors),
+                    timeout=WAIT_MS)
     qtbot.waitUntil(lambda: w.autosave(ask=False).ok, timeout=WAIT_MS)
     assert db.load_patient(patient.id).visits[0].measured == record  # saved with the row
 

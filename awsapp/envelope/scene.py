@@ -38,6 +38,10 @@ vermillion are too alike to be shown together)."""
 VIEWS = ("anterior", "posterior", "lateral", "top", "reset")
 
 
+MEASURED_COLOUR = "#000000"
+"""Measured reach is black over every envelope, as on the report's measured page."""
+
+
 @dataclass
 class Layer:
     """One envelope: a WorkspaceResult (meshed on build) or a ready mesh."""
@@ -47,6 +51,7 @@ class Layer:
     mesh: pv.PolyData | None = None
     colour: str | None = None  # None: the next Okabe-Ito colour
     opacity: float = 0.35
+    measured: np.ndarray | None = None  # measured wrist points (cm), drawn over the envelope
 
 
 @dataclass
@@ -167,6 +172,9 @@ def _populate(plotter, scene: Scene, built: Built) -> None:
         if pts is not None and len(pts):
             plotter.add_points(np.asarray(pts, dtype=np.float32), color=colour, point_size=2,
                                name=f"points-{i}")
+        if lay.measured is not None and len(lay.measured):
+            plotter.add_points(np.asarray(lay.measured, dtype=np.float32), color=MEASURED_COLOUR,
+                               point_size=4, name=f"measured-{i}")
     _add_markers(plotter, built.markers)
     legend = legend_entries(scene, built)
     if scene.legend and legend:

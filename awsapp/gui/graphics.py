@@ -196,7 +196,7 @@ def legend_html(entries: list[tuple[str, str, str]]) -> str:
 def _geometry(scene) -> tuple:
     """What a scene draws in 3-D (its meshes, options and targets), without the labels."""
     targets = scene.targets
-    return (tuple((id(lay.result), id(lay.mesh), lay.colour, lay.opacity)
+    return (tuple((id(lay.result), id(lay.mesh), lay.colour, lay.opacity, id(lay.measured))
                   for lay in scene.layers),
             scene.show_body, scene.show_points, scene.show_cubes, scene.show_shoulder_complex,
             repr(scene.pose), scene.height_cm,
@@ -245,7 +245,8 @@ class ViewPanel(QWidget):
 
     def show_layers(self, layers: list[dict], options: dict, height_cm: float | None,
                     side: str, targets_key: str | None = None) -> None:
-        """Draw these layers ({key, label, outcome}) with the chosen options (coalesced).
+        """Draw these layers ({key, label, outcome}, and "measured" points over one) with the
+        chosen options (coalesced).
 
         The target markers show the reach of the layer `targets_key` (the compared row) if it
         is drawn, else of the first layer; none without a valid height.
@@ -262,7 +263,8 @@ class ViewPanel(QWidget):
             scene_layers.append(Layer(
                 label=layer["label"], result=outcome.shown,
                 mesh=outcome.cubes if raw else outcome.mesh, colour=colour,
-                opacity=HEALTHY_OPACITY if layer["key"] in REFERENCE_KEYS.values() else 0.4))
+                opacity=HEALTHY_OPACITY if layer["key"] in REFERENCE_KEYS.values() else 0.4,
+                measured=layer.get("measured")))
         self._side = side
         wanted = Scene(
             layers=scene_layers, legend=False, show_body=options["body"],

@@ -22,6 +22,7 @@ from __future__ import annotations
 import datetime as dt
 from pathlib import Path
 
+import numpy as np
 from PySide6.QtCore import QCoreApplication, QElapsedTimer, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import (
@@ -120,6 +121,7 @@ class MainWindow(QMainWindow):
         self._surfaces: dict[str, tuple[RowOutcome, dict]] = {}  # key -> (outcome, its RSA)
         # key -> (outcome, the row's measured record, its agreement figures)
         self._measured: dict[str, tuple[RowOutcome, dict, dict]] = {}
+        self._measured_drawn: dict[str, tuple] = {}  # key -> (record, mirrored, points)
         self._training_for = None  # the RowOutcome whose training gains are shown or coming
         self._build_form()
         self.results = RowResults(self.table, self._context, self.runner,
@@ -443,6 +445,7 @@ class MainWindow(QMainWindow):
         self._surfaces.clear()
         self.tasks.lane("measured").cancel_all()
         self._measured.clear()
+        self._measured_drawn.clear()
         self.session.load(patient)
         self._show_save_state()
         self._show_demo_hint()
@@ -907,10 +910,25 @@ class MainWindow(QMainWindow):
         self._measured[key] = answer
         self._show_measured()
         self.compare_tabs.setCurrentWidget(self.measured)
+        self._redraw()
 
     def _measured_failed(self, message: str) -> None:
         self.statusBar().showMessage(message, 15000)
         self.measured.note.setText(message)
+
+    def _measured_points(self, key: str, outcome: RowOutcome):
+        """The row's measured points where its envelope is drawn (the healthy arm's mirrored
+        with it), one array per record so an unchanged figure is not built again."""
+        record = None if key == NORMAL_KEY else self.table.row(key).measured
+        if record is None:
+            return None
+        mirror = outcome.shown is not outcome.result
+        known = self._measured_drawn.get(key)
+        if known is None or known[0] is not record or known[1] != mirror:
+            pts = np.asarray(record["points_cm"], dtype=np.float32)
+            known = (record, mirror, pts * np.array([-1, 1, 1], np.float32) if mirror else pts)
+            self._measured_drawn[key] = known
+        return known[2]
 
     def _show_measured(self) -> None:
         self.measured.show_rows([(k, self._measured[k][2]) for k in self._row_keys()
@@ -973,7 +991,8 @@ class MainWindow(QMainWindow):
                 label = self.tr("{0}  healthy, mirrored").format(key)
             if not self.results.is_current(key):
                 label = self.tr("{0} (out of date)").format(label)
-            layers.append({"key": key, "label": label, "outcome": outcome})
+            layers.append({"key": key, "label": label, "outcome": outcome,
+                           "measured": self._measured_points(key, outcome)})
         self.view.show_layers(layers, self.controls.options(), self.arm.height_number(),
                               self.arm.side_value(), targets_key=self.comparison.keys()[0])
 
