@@ -121,7 +121,7 @@ class MeasuredBox(QWidget):
                 self.tr("Frontal plane: Dice (1: the same outline)"),
                 self.tr("Sagittal plane: Dice (1: the same outline)"),
                 self.tr("Horizontal plane: Dice (1: the same outline)"),
-                self.tr("Relative surface area, measured / model")]
+                self.tr("Relative surface area of the measured points (the model's: RSA tab)")]
         for i, tip in enumerate(tips):
             self.table.horizontalHeaderItem(i).setToolTip(tip)
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
@@ -145,8 +145,7 @@ class MeasuredBox(QWidget):
                       number(100 * data["coverage"], ".0f") + " %"]
             values += ["–" if planes[p]["dice"] is None else number(planes[p]["dice"], ".2f")
                        for p in ("frontal", "sagittal", "horizontal")]
-            values.append(number(data["rsa_measured"]["total"], ".2f") + " / "
-                          + number(data["rsa_model"]["total"], ".2f"))
+            values.append(number(data["rsa_measured"]["total"], ".2f"))
             for c, text in enumerate(values):
                 item = QTableWidgetItem(text)
                 item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)

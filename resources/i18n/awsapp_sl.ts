@@ -986,8 +986,8 @@ Podrobnosti: {0}</translation>
         <translation>Horizontalna ravnina: Dice (1: enak obris)</translation>
     </message>
     <message>
-        <source>Relative surface area, measured / model</source>
-        <translation>Relativna površina, izmerjena / model</translation>
+        <source>Relative surface area of the measured points (the model&apos;s: RSA tab)</source>
+        <translation>Relativna površina izmerjenih točk (površina modela: zavihek RSA)</translation>
     </message>
     <message>
         <source>File ▸ Import measured reach… adds a recording to a row; the report shows the three planes.</source>
