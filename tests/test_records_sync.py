@@ -327,6 +327,33 @@ def test_visits_added_on_both_sides_merge_without_a_conflict(dbs):
     assert merged.diagnosis == "header changed on b only"
 
 
+def test_measured_reach_travels_with_its_visit(dbs):
+    """A visit's measured reach (records.measured_data) goes to the server and on to the
+    other laptop: imported into a visit there, and with a new visit that merges with a visit
+    the other laptop added (a visit changed on one side while the other changed the patient
+    is a conflict, as for any other change of a visit)."""
+    from tests.records_samples import MEASURED
+
+    a, b, s = dbs
+    (uuid,) = _shared(a, b, s, "Measured")
+    _edit(a, uuid, lambda p: setattr(p.visits[0], "measured", MEASURED))
+    assert _counts(_sync(a, s)) == (1, 0, 0, 0)
+    assert _counts(_sync(b, s)) == (0, 1, 0, 0)
+    assert _get(b, uuid).visits[0].measured == MEASURED
+    _edit(a, uuid, lambda p: p.visits.append(Visit(flexion=120, notes="added on a",
+                                                   measured=MEASURED)))
+    _edit(b, uuid, lambda p: p.visits.append(Visit(flexion=125, notes="added on b")))
+    assert _counts(_sync(a, s)) == (1, 0, 0, 0)
+    assert _counts(_sync(b, s)) == (0, 0, 0, 1)
+    assert _counts(_sync(a, s)) == (0, 1, 0, 0)
+    _settled(a, b, s)
+    for db in (a, b, s):
+        visits = _get(db, uuid).visits
+        assert [v.notes for v in visits[2:]] == ["added on b", "added on a"]
+        assert visits[0].measured == visits[3].measured == MEASURED
+        assert visits[2].measured is None
+
+
 def test_merge_refuses_what_needs_the_therapist():
     base = {"name": "x", "visits": [{"n": 1}]}
     assert merge(base, {"name": "y", "visits": [{"n": 1}]},
