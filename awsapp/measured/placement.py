@@ -16,6 +16,7 @@ engine's frame.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -77,7 +78,7 @@ def load_measured(path, side: str, shoulder_girdle_cm: float, reach_cm: float,
     if wanted is not None and shoulder is not None:
         wanted.add(shoulder)
     rec = read_recording(path, wanted)
-    name = getattr(path, "name", str(path))
+    name = Path(path).name
     if wrist is None:
         candidates = [n for n in rec.labels if n != shoulder]
         if len(candidates) != 1:

@@ -13,6 +13,7 @@ no Linux wheel for Python 3.11 on the package index).
 from __future__ import annotations
 
 import csv
+import itertools
 import re
 import warnings
 from dataclasses import dataclass
@@ -47,6 +48,38 @@ class Recording:
     @property
     def frames(self) -> int:
         return len(next(iter(self.markers.values()))) if self.markers else 0
+
+
+class _Rows:
+    """Rows of floats gathered in numpy blocks, so a long file costs 8 bytes a value, not
+    a Python float's 32, and refused as soon as it passes MAX_FRAMES."""
+
+    BLOCK = 10_000
+
+    def __init__(self, path: Path, width: int):
+        self.path, self.width = path, width
+        self.blocks: list[np.ndarray] = []
+        self.pending: list[list[float]] = []
+        self.count = 0
+
+    def add(self, row: list[float]) -> None:
+        if self.count >= MAX_FRAMES:
+            raise _too_many(self.path, self.count + 1)
+        self.pending.append(row)
+        self.count += 1
+        if len(self.pending) == self.BLOCK:
+            self._flush()
+
+    def _flush(self) -> None:
+        if self.pending:
+            self.blocks.append(np.asarray(self.pending, dtype=np.float64))
+            self.pending = []
+
+    def array(self) -> np.ndarray:
+        self._flush()
+        if not self.blocks:
+            return np.zeros((0, self.width))
+        return np.concatenate(self.blocks).reshape(self.count, self.width)
 
 
 def read_recording(path, wanted: set[str] | None = None) -> Recording:
@@ -107,9 +140,12 @@ def _read_c3d(path: Path, wanted) -> Recording:
         labels = [str(s).strip() for s in reader.point_labels]
         names = _select(path, labels, wanted)
         columns = [labels.index(n) for n in names]
-        units = reader.get("POINT").get("UNITS")
+        point = reader.get("POINT")
+        if point is None:
+            raise MeasuredFileError(f"{path.name}: a C3D file without a POINT group")
+        units = point.get("UNITS")
         scale = _unit_scale(path, units.string_value if units is not None else "mm")
-        up = reader.get("POINT").get("Y_SCREEN")
+        up = point.get("Y_SCREEN")
         axes = "opensim" if up is not None and up.string_value.strip() == "+Y" else "engine"
         out = np.full((frames, len(names), 3), np.nan)
         n = 0
@@ -144,15 +180,13 @@ def _read_trc(path: Path, wanted) -> Recording:
         labels = [c.strip() for c in cells[2::3] if c.strip()]
         names = _select(path, labels, wanted)
         columns = [2 + 3 * labels.index(n) for n in names]
-        rows = []
-        for line in [head[4], *fh]:
+        rows = _Rows(path, 3 * len(names))
+        for line in itertools.chain([head[4]], fh):
             parts = line.rstrip("\r\n").split("\t")
             if len(parts) < 3 or not parts[0].strip():
                 continue  # the axis-name line, a blank line
-            if len(rows) >= MAX_FRAMES:
-                raise _too_many(path, len(rows) + 1)
-            rows.append([_number(parts, c + k) for c in columns for k in range(3)])
-    data = np.asarray(rows, dtype=np.float64).reshape(len(rows), len(names), 3) * scale
+            rows.add([_number(parts, c + k) for c in columns for k in range(3)])
+    data = rows.array().reshape(rows.count, len(names), 3) * scale
     return Recording({name: data[:, k] for k, name in enumerate(names)}, labels, "trc",
                      "opensim")
 
@@ -185,20 +219,18 @@ def _read_csv(path: Path, wanted) -> Recording:
                                     "(or x_cm, y_cm, z_cm) in the header")
         names = _select(path, labels, wanted)
         plane_col = header.index("plane") if "plane" in header else None
-        rows, planes = [], []
+        rows, planes = _Rows(path, 3 * len(names)), []
         for parts in reader:
             if not parts:
                 continue
-            if len(rows) >= MAX_FRAMES:
-                raise _too_many(path, len(rows) + 1)
-            rows.append([_number(parts, i) * s for n in names
-                         for i, s in (found[n][a] for a in "xyz")])
+            rows.add([_number(parts, i) * s for n in names
+                      for i, s in (found[n][a] for a in "xyz")])
             if plane_col is not None:
                 plane = parts[plane_col].strip().lower() if plane_col < len(parts) else ""
                 if plane not in PLANE_NAMES:
-                    raise MeasuredFileError(f"{path.name}: row {len(rows) + 1}: plane "
+                    raise MeasuredFileError(f"{path.name}: row {rows.count + 1}: plane "
                                             f"'{plane}' is not frontal, sagittal or horizontal")
                 planes.append(plane)
-    data = np.asarray(rows, dtype=np.float64).reshape(len(rows), len(names), 3)
+    data = rows.array().reshape(rows.count, len(names), 3)
     return Recording({name: data[:, k] for k, name in enumerate(names)}, labels, "csv",
                      "engine", np.asarray(planes) if plane_col is not None else None)
