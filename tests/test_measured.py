@@ -2,6 +2,7 @@
 
 import json
 import re
+import warnings
 
 import c3d
 import numpy as np
@@ -121,7 +122,8 @@ def write_c3d(path, labels, frames_mm, claim_frames=None, up="+Z"):
     w.set_screen_axis("+X", up)
     if claim_frames is not None:
         w._set_last_frame = lambda _f: c3d.Writer._set_last_frame(w, claim_frames)
-    with open(path, "wb") as fh:
+    with open(path, "wb") as fh, warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # "no analog data": none is written
         w.write(fh)
 
 
