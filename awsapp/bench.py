@@ -199,6 +199,29 @@ def _cold_start(with_cache: bool) -> float:
             tmp.cleanup()
 
 
+def own_wrists(inputs, settings, n: int, seed: int = 0) -> np.ndarray:
+    """Wrists (cm, the arm's side) of n random poses within the limits, clear of the body:
+    a recording the model must contain, for the measured-reach case."""
+    from awsapp.engine.forward import pose
+
+    P = parameter_vector(inputs, settings)
+    out = np.zeros(9)
+    pts = [out[6:9].copy() for u in np.random.default_rng(seed).random((n, 6))
+           if pose(P, np.concatenate([u[:4], [0.5, 0.5]]), out) == 0]
+    pts = np.array(pts)
+    return pts * np.array([-1.0, 1.0, 1.0]) if inputs.side == "right" else pts
+
+
+def _measured_case(result) -> tuple[float, dict]:
+    """compare_measured of 100 000 of the arm's own wrist points against its workspace."""
+    from awsapp.measured.compare import compare_measured
+    from awsapp.measured.placement import MeasuredReach
+
+    pts = own_wrists(result.inputs, result.settings, 100_000)
+    reach = MeasuredReach(pts, None, len(pts), "bench")
+    return _median_time(lambda: compare_measured(reach, result, cache=None), 1)
+
+
 def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     healthy = _arm(HEALTHY, side="right")
     sheet = [_arm(row[1:]) for row in TABLE_1] + [healthy]
@@ -219,6 +242,7 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     # visit and its eight variants (one run: it takes seconds)
     training_s, gains = _median_time(
         lambda: training_gains(sheet[0], Settings(), compute_fn=partial(compute, cache=None)), 1)
+    measured_s, agreement = _measured_case(paper)
     report = {
         "paper_settings_healthy_s": paper_s,
         "paper_settings_healthy_dm3": paper.volume_dm3,
@@ -237,6 +261,8 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
         "speedup_vs_plain": plain_s / paper_s,
         "training_gains_cold_s": training_s,
         "training_gains_top": gains[0].text,
+        "measured_100k_s": measured_s,
+        "measured_100k_inside_share": agreement["inside_share"],
         "cold_start_cached_s": _cold_start(True),
         "cold_start_uncached_s": _cold_start(False),
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
@@ -260,6 +286,8 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     print(f"{'speed-up over plain numpy':52s} {report['speedup_vs_plain']:8.0f} x")
     print(f"{'training gains, cold (V1, default settings)':52s} {training_s:8.1f} s   "
           f"{gains[0].text}")
+    print(f"{'measured reach, 100 000 own wrist points (healthy)':52s} {measured_s:8.1f} s   "
+          f"inside {100 * agreement['inside_share']:.1f} %")
     print(f"{'cold start, kernels cached / not cached':52s} "
           f"{report['cold_start_cached_s']:5.1f} s / {report['cold_start_uncached_s']:.1f} s")
     print(f"{'peak memory':52s} {report['peak_rss_mb']:8.0f} MB")
