@@ -47,6 +47,14 @@ def test_import_shows_the_figures_and_the_row_keeps_them(qtbot, db_window, db, m
                     timeout=WAIT_MS)
     qtbot.waitUntil(lambda: w.autosave(ask=False).ok, timeout=WAIT_MS)
     assert db.load_patient(patient.id).visits[0].measured == record  # saved with the row
+    try:  # a language switch builds the form again: the row keeps its recording
+        w.set_language("sl")
+        assert w.table.row("V1").measured == record
+        qtbot.waitUntil(lambda: w.measured.values().get("V1", [""])[0] == shown[0],
+                        timeout=WAIT_MS)
+    finally:
+        w.set_language("en")
+    assert w.current_patient().visits[0].measured == record
 
 
 @pytest.mark.parametrize("text, reason", [

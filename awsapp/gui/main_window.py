@@ -1036,6 +1036,7 @@ class MainWindow(QMainWindow):
             return
         self.autosave()
         state, rows = form_state.take(self.centralWidget()), len(self.table.visits)
+        measured = {row.key: row.measured for row in self.table.rows()}  # no widget holds it
         focused = QApplication.focusWidget()
         focus_name = focused.objectName() if focused and self.isAncestorOf(focused) else ""
         self._teardown()
@@ -1044,6 +1045,8 @@ class MainWindow(QMainWindow):
         self._show_demo_hint()
         self.table.set_row_count(rows)
         self._restore_form(state)
+        for row in self.table.rows():
+            row.measured = measured.get(row.key)
         self.results.settings = self._sheet_settings()
         self.results.reference = self.arm.reference_value()
         self.table.set_reference(self.results.reference_key())
