@@ -23,6 +23,7 @@ import math
 import numpy as np
 from numba import njit
 
+from awsapp.engine.cache import DEFAULT_CACHE
 from awsapp.engine.rsa import QUADRANTS, hemisphere_directions, occupancy_reached
 from awsapp.engine.rsa import relative_surface_area as model_rsa
 from awsapp.engine.volume import exact_reach_test
@@ -136,8 +137,9 @@ def measured_rsa(points: np.ndarray, shoulder: np.ndarray, reach_cm: float, side
 
 
 def compare_measured(measured: MeasuredReach, result, distance_cm: float | None = None,
-                     cache=None) -> dict:
-    """Every agreement figure of measured reach against one computed WorkspaceResult."""
+                     cache=DEFAULT_CACHE) -> dict:
+    """Every agreement figure of measured reach against one computed WorkspaceResult; the
+    model's RSA comes from `cache` when the RSA tab or a report already made it."""
     inputs, settings = result.inputs, result.settings
     reach = inputs.segments.reach
     distance = default_distance_cm(reach) if distance_cm is None else float(distance_cm)
