@@ -22,6 +22,7 @@ from __future__ import annotations
 import datetime as dt
 from pathlib import Path
 
+import numpy as np
 from PySide6.QtCore import QCoreApplication, QElapsedTimer, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import (
@@ -60,6 +61,7 @@ from .graphics import GraphicsControls, ViewPanel
 from .header import ArmLine, HeaderForm, side_text
 from .help import HelpDialog
 from .jobs import RowOutcome, compare_rows, surface_of_row
+from .measured import ImportDialog, MeasuredBox, import_measured, measured_of_row
 from .patients import PatientListDialog, aws_filter
 from .report_job import ReportJob
 from .results import NORMAL_KEY, RowResults
@@ -119,6 +121,9 @@ class MainWindow(QMainWindow):
         self.tasks = TaskRunner(self)
         self.runner = self.tasks.lane("rows")
         self._surfaces: dict[str, tuple[RowOutcome, dict]] = {}  # key -> (outcome, its RSA)
+        # key -> (outcome, the row's measured record, its agreement figures)
+        self._measured: dict[str, tuple[RowOutcome, dict, dict]] = {}
+        self._measured_drawn: dict[str, tuple] = {}  # key -> (record, mirrored, points)
         self._training_for = None  # the RowOutcome whose training gains are shown or coming
         self._build_form(view)
         self.results = RowResults(self.table, self._context, self.runner,
@@ -171,6 +176,7 @@ class MainWindow(QMainWindow):
         self.comparison = ComparisonBox()
         self.training = TrainingBox()
         self.surface = SurfaceBox()
+        self.measured = MeasuredBox()
 
         header_box = QGroupBox(self.tr("Patient"))
         QVBoxLayout(header_box).addWidget(self.header)
@@ -201,6 +207,10 @@ class MainWindow(QMainWindow):
         self.compare_tabs.setTabToolTip(2, self.tr(
             "Relative surface area per quadrant (Kurillo et al.), for comparison with "
             "camera-based studies"))
+        self.compare_tabs.addTab(self.measured, self.tr("Measured"))
+        self.compare_tabs.setTabToolTip(3, self.tr(
+            "Measured reach of a row against its calculated workspace (File, Import measured "
+            "reach)"))
         blocks = QWidget()
         column = QVBoxLayout(blocks)
         column.setContentsMargins(0, 0, 0, 0)
@@ -306,6 +316,10 @@ class MainWindow(QMainWindow):
                 act.setEnabled(False)
                 act.setToolTip(self.tr("The patient database could not be opened (see the "
                                        "status bar)"))
+        self.act_import_measured = QAction(self.tr("Import &measured reach…"), self)
+        self.act_import_measured.setStatusTip(self.tr(
+            "Add a motion-capture recording or a traced outline (C3D, TRC, CSV) to a row"))
+        self.act_import_measured.triggered.connect(self.import_measured_reach)
         self.act_demo = QAction(self.tr("Open the &demo patient"), self)
         self.act_demo.triggered.connect(self.open_demo)
         if self.report.is_running():  # a rebuild while a report is being made
@@ -320,7 +334,7 @@ class MainWindow(QMainWindow):
         self._actions = [self.act_new, self.act_open, self.act_save, self.act_save_file,
                          self.act_print, self.act_compute, self.act_help, self.act_about,
                          self.act_exit, self.act_demo, self.act_trash, self.act_sync,
-                         self.language_actions]
+                         self.act_import_measured, self.language_actions]
 
         menu = QMenuBar(self)
         self.setMenuBar(menu)  # a rebuild's new menu bar replaces (and deletes) the old
@@ -328,6 +342,7 @@ class MainWindow(QMainWindow):
         for act in (self.act_new, self.act_open, self.act_save, self.act_save_file,
                     self.act_print):
             file_menu.addAction(act)
+        file_menu.addAction(self.act_import_measured)
         file_menu.addSeparator()
         file_menu.addAction(self.act_sync)
         file_menu.addAction(self.act_trash)
@@ -412,6 +427,10 @@ class MainWindow(QMainWindow):
         train.failed.connect(lambda _key, message: self.training.show_failed(message))
         train.progress.connect(lambda _key, f: self.training.show_progress(f))
         self.tasks.lane("rsa").finished.connect(self._on_surface)
+        measured = self.tasks.lane("measured")
+        measured.finished.connect(self._on_measured)
+        measured.refused.connect(lambda _key, message: self._measured_failed(message))
+        measured.failed.connect(lambda _key, message: self._measured_failed(message))
         self.table.rows_changed.connect(self._refresh_row_keys)
         self.table.focus_chain_changed.connect(self._chain_tabs)
         self.header.birth_date.editingFinished.connect(self._birth_date_done)
@@ -433,6 +452,9 @@ class MainWindow(QMainWindow):
         self.results.reset()
         self.tasks.lane("rsa").cancel_all()
         self._surfaces.clear()
+        self.tasks.lane("measured").cancel_all()
+        self._measured.clear()
+        self._measured_drawn.clear()
         self.session.load(patient)
         self._show_save_state()
         self._show_demo_hint()
@@ -841,6 +863,7 @@ class MainWindow(QMainWindow):
     def _row_changed(self, key: str) -> None:
         """A row's result came, went or went stale: redo only what shows that row."""
         self._update_surface(key)
+        self._update_measured(key)
         if key in self.controls.selected() or key in self.comparison.keys():
             self._results_changed()
 
@@ -864,6 +887,72 @@ class MainWindow(QMainWindow):
         self.surface.show_rows([(k, self._surfaces[k][1]) for k in self._row_keys()
                                 if k in self._surfaces
                                 and self._surfaces[k][0] is self.results.outcome(k)])
+
+    # --- measured reach --------------------------------------------------------------
+    def import_measured_reach(self) -> None:
+        """File ▸ Import measured reach…: a recording for a row that has a current result
+        (its arm places the points); read, placed and compared in a worker."""
+        keys = [row.key for row in self.table.rows() if self.results.outcome(row.key)]
+        if not keys:
+            self.statusBar().showMessage(self.tr("Compute a row first: measured reach is "
+                                                 "compared with a row's workspace"), 8000)
+            return
+        dialog = ImportDialog(keys, self)
+        if dialog.exec() != ImportDialog.DialogCode.Accepted:
+            return
+        key, path, wrist, shoulder, offset = dialog.choice()
+        if not path:
+            return
+        self.tasks.lane("measured").start(key, import_measured, self.results.outcome(key),
+                                          path, wrist, shoulder, offset)
+
+    def _update_measured(self, key: str) -> None:
+        outcome = self.results.outcome(key)
+        record = None if key == NORMAL_KEY else self.table.row(key).measured
+        known = self._measured.get(key)
+        if outcome is None or record is None:
+            self.tasks.lane("measured").cancel(key)
+            self._measured.pop(key, None)
+        elif known is None or known[0] is not outcome or known[1] is not record:
+            self.tasks.lane("measured").start(key, measured_of_row, outcome, record)
+        self._show_measured()
+
+    def _on_measured(self, key, answer: tuple) -> None:
+        outcome, record, _figures = answer
+        if outcome is not self.results.outcome(key):
+            return
+        row = self.table.row(key)
+        if row.measured is not record:  # a new import: the row keeps it, and it is saved
+            row.measured = record
+            self._mark_dirty()
+            self.autosave()
+        self._measured[key] = answer
+        self._show_measured()
+        self.compare_tabs.setCurrentWidget(self.measured)
+        self._redraw()
+
+    def _measured_failed(self, message: str) -> None:
+        self.statusBar().showMessage(message, 15000)
+        self.measured.note.setText(message)
+
+    def _measured_points(self, key: str, outcome: RowOutcome):
+        """The row's measured points where its envelope is drawn (the healthy arm's mirrored
+        with it), one array per record so an unchanged figure is not built again."""
+        record = None if key == NORMAL_KEY else self.table.row(key).measured
+        if record is None:
+            return None
+        mirror = outcome.shown is not outcome.result
+        known = self._measured_drawn.get(key)
+        if known is None or known[0] is not record or known[1] != mirror:
+            pts = np.asarray(record["points_cm"], dtype=np.float32)
+            known = (record, mirror, pts * np.array([-1, 1, 1], np.float32) if mirror else pts)
+            self._measured_drawn[key] = known
+        return known[2]
+
+    def _show_measured(self) -> None:
+        self.measured.show_rows([(k, self._measured[k][2]) for k in self._row_keys()
+                                 if k in self._measured
+                                 and self._measured[k][0] is self.results.outcome(k)])
 
     def _results_changed(self) -> None:
         self._update_comparison()
@@ -927,7 +1016,8 @@ class MainWindow(QMainWindow):
                 label = self.tr("{0}  healthy, mirrored").format(key)
             if not self.results.is_current(key):
                 label = self.tr("{0} (out of date)").format(label)
-            layers.append({"key": key, "label": label, "outcome": outcome})
+            layers.append({"key": key, "label": label, "outcome": outcome,
+                           "measured": self._measured_points(key, outcome)})
         self.view.show_layers(layers, self.controls.options(), self.arm.height_number(),
                               self.arm.side_value(), targets_key=self.comparison.keys()[0])
 
@@ -972,6 +1062,7 @@ class MainWindow(QMainWindow):
             return
         self.autosave()
         state, rows = form_state.take(self.centralWidget()), len(self.table.visits)
+        measured = {row.key: row.measured for row in self.table.rows()}  # no widget holds it
         focused = QApplication.focusWidget()
         focus_name = focused.objectName() if focused and self.isAncestorOf(focused) else ""
         view = self.view
@@ -982,6 +1073,8 @@ class MainWindow(QMainWindow):
         self._show_demo_hint()
         self.table.set_row_count(rows)
         self._restore_form(state)
+        for row in self.table.rows():
+            row.measured = measured.get(row.key)
         self.results.settings = self._sheet_settings()
         self.results.reference = self.arm.reference_value()
         self.table.set_reference(self.results.reference_key())
