@@ -67,7 +67,8 @@ def test_progress_and_failure_reach_the_gui_thread_tagged_with_their_key(qtbot):
 
 def test_shutdown_cancels_every_lane_and_waits_for_its_threads(qtbot):
     runner = TaskRunner()
-    assert set(WINDOW_LANES) == {"rows", "normal", "compare", "train", "rsa", "sync"}
+    assert set(WINDOW_LANES) == {"rows", "normal", "compare", "train", "rsa", "sync",
+                                 "measured"}
     started = {name: threading.Event() for name in WINDOW_LANES}
     stopped = []
 
@@ -143,3 +144,29 @@ def test_partial_answers_come_in_order_before_the_result_and_a_replaced_task_sen
     QCoreApplication.processEvents()
     assert partial == [("train", "estimate"), ("train", "one refined")]
     assert got == [("train", "final")]
+
+
+def test_a_held_lane_starts_its_tasks_on_release_and_drops_those_replaced_or_cancelled(qtbot):
+    lane = Lane(max_threads=2)
+    ran, got, cancelled = [], [], []
+    lane.finished.connect(lambda key, value: got.append((key, value)))
+    lane.cancelled.connect(cancelled.append)
+
+    def task(state, value):
+        ran.append(value)
+        return value
+
+    lane.hold(True)
+    lane.start("train", task, "old")
+    lane.start("train", task, "new")  # replaces the waiting one
+    lane.start("rsa", task, "rsa")
+    lane.start("compare", task, "compare")
+    assert lane.cancel("compare")
+    assert lane.is_running("train") and lane.is_running("rsa")  # waiting counts as running
+    assert lane.wait(1000) and ran == []  # nothing began while held
+    lane.hold(False)
+    qtbot.waitUntil(lambda: len(got) == 2, timeout=5000)
+    assert lane.wait(5000)
+    QCoreApplication.processEvents()
+    assert sorted(ran) == ["new", "rsa"] and sorted(got) == [("rsa", "rsa"), ("train", "new")]
+    assert cancelled == ["train", "compare"] and not lane.is_busy()

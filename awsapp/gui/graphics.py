@@ -11,6 +11,7 @@ A newer wish replaces an older one, so a burst of changes gives one drawing.
 
 from __future__ import annotations
 
+import functools
 import html
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, QTimer, Signal
@@ -209,6 +210,20 @@ def _geometry(scene) -> tuple:
                                           targets.settings, tuple(targets.names.items())))
 
 
+def _notes_idle(method):
+    """The method may change whether the view is idle: say so (`ViewPanel.idle_changed`)."""
+    @functools.wraps(method)
+    def noted(self, *args, **kwargs):
+        try:
+            return method(self, *args, **kwargs)
+        finally:
+            idle = self.is_idle()
+            if idle != self._was_idle:
+                self._was_idle = idle
+                self.idle_changed.emit(idle)
+    return noted
+
+
 class ViewPanel(QWidget):
     """The embedded 3-D view. Scenes are built in a worker, drawn on the GUI thread.
 
@@ -219,9 +234,11 @@ class ViewPanel(QWidget):
     """
 
     drawn = Signal()
+    idle_changed = Signal(bool)  # False while a drawing is wished, built or not yet rendered
 
     def __init__(self, parent=None):
         super().__init__(parent)
+        self._was_idle = True
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         self.drawn_labels: list[str] = []
@@ -251,6 +268,7 @@ class ViewPanel(QWidget):
         lay.addWidget(self.legend)
         lay.addWidget(self.plotter.interactor, 1)
 
+    @_notes_idle
     def show_layers(self, layers: list[dict], options: dict, height_cm: float | None,
                     side: str, targets_key: str | None = None) -> None:
         """Draw these layers ({key, label, outcome}, and "measured" points over one) with the
@@ -315,12 +333,14 @@ class ViewPanel(QWidget):
                 "small_of_back": self.tr("small of back"), "shelf": self.tr("shelf"),
                 "table": self.tr("table")}
 
+    @_notes_idle
     def hold(self, held: bool) -> None:
         """Rows are computing (True) or done (False): draw the latest wish once released."""
         self._held = held
         if not held and self._wanted is not None and self.plotter is not None:
             self._runner.start("scene", _build_scene, self._wanted)
 
+    @_notes_idle
     def _on_built(self, _key, payload) -> None:
         scene, built = payload
         if self.plotter is None or scene is not self._wanted:
@@ -340,6 +360,7 @@ class ViewPanel(QWidget):
         self._unrendered = True
         QTimer.singleShot(0, self._render)  # keys typed meanwhile are handled first
 
+    @_notes_idle
     def _render(self) -> None:
         if self.plotter is None or not self._unrendered:
             return
@@ -347,6 +368,7 @@ class ViewPanel(QWidget):
         self.plotter.render()
         self.drawn.emit()
 
+    @_notes_idle
     def _draw_ready(self) -> None:
         payload, self._ready = self._ready, None
         if payload is not None:
@@ -358,7 +380,9 @@ class ViewPanel(QWidget):
         self.drawn_labels = [lay.label for lay in scene.layers]
         self.legend.setText(legend_html(legend_entries(scene, built)))
 
+    @_notes_idle
     def _on_failed(self, _key, message: str) -> None:
+        self._wanted = None  # it cannot be drawn; the next change makes a new wish
         self.window().statusBar().showMessage(QCoreApplication.translate(
             "ViewPanel", "The figure could not be drawn: {0}").format(message))
 

@@ -76,6 +76,10 @@ TYPING_PAUSE_MS = 700
 """The 3-D view draws only once the keys have paused this long: a render takes the GUI
 thread (the only one that may touch VTK) for 0.1-1 s on a loaded laptop, and a key pressed
 meanwhile would wait for it."""
+AFTER_DRAWING = ("compare", "train", "rsa")
+"""Lanes held while the 3-D view is being drawn: with Mesa's software renderer a render
+needs both cores, and with these workers beside it a render of the demo took 53-126 ms
+instead of 32 (README, "Typing without hitches"). Their answers come a render later."""
 SAVE_RETRY_MS = 10_000
 """After a failed save the window tries again this often, and warns until it succeeds."""
 
@@ -108,6 +112,7 @@ class MainWindow(QMainWindow):
         self._retry.timeout.connect(self._retry_save)
         self._demo_hint_dismissed = False
         self._build()
+        self.view.idle_changed.connect(self._hold_for_drawing)  # once: the view is kept
         self.load_patient(patient or Patient())
 
     @property
@@ -427,6 +432,7 @@ class MainWindow(QMainWindow):
         train.failed.connect(lambda _key, message: self.training.show_failed(message))
         train.progress.connect(lambda _key, f: self.training.show_progress(f))
         self.tasks.lane("rsa").finished.connect(self._on_surface)
+        self._hold_for_drawing(self.view.is_idle())  # a kept view may be drawing
         measured = self.tasks.lane("measured")
         measured.finished.connect(self._on_measured)
         measured.refused.connect(lambda _key, message: self._measured_failed(message))
@@ -1020,6 +1026,10 @@ class MainWindow(QMainWindow):
                            "measured": self._measured_points(key, outcome)})
         self.view.show_layers(layers, self.controls.options(), self.arm.height_number(),
                               self.arm.side_value(), targets_key=self.comparison.keys()[0])
+
+    def _hold_for_drawing(self, view_idle: bool) -> None:
+        for name in AFTER_DRAWING:
+            self.tasks.lane(name).hold(not view_idle)
 
     def _show_busy(self, busy: bool) -> None:
         self.progress.setVisible(busy)

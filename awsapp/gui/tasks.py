@@ -94,11 +94,11 @@ class _Job(QRunnable):
     def __init__(self, key, serial: int, fn, args, state: TaskState, relay: _Relay):
         super().__init__()
         self.setAutoDelete(True)
-        self._key, self._serial = key, serial
+        self._key, self.serial = key, serial
         self._fn, self._args, self._state, self._relay = fn, args, state, relay
 
     def run(self) -> None:  # in a worker thread
-        key, serial, state, relay = self._key, self._serial, self._state, self._relay
+        key, serial, state, relay = self._key, self.serial, self._state, self._relay
         _yield_to_gui()
         if state.is_interruption_requested():
             relay.cancelled.emit(key, serial)
@@ -138,6 +138,19 @@ class Lane(QObject):
         self._live: dict[object, tuple[int, TaskState, _Relay]] = {}
         self._relays: dict[int, _Relay] = {}  # kept alive until their last message arrived
         self._serial = 0
+        self._held = False
+        self._queued: list[_Job] = []  # started while held: they begin on release
+
+    def hold(self, held: bool) -> None:
+        """While held, a task started waits (it counts as running, and a new start or a
+        cancel replaces or drops it) and begins when the lane is released: the window holds
+        its secondary lanes while the 3-D view is drawn, so the render has the cores."""
+        self._held = held
+        if held:
+            return
+        queued, self._queued = self._queued, []
+        for job in queued:
+            self._pool.start(job)
 
     def start(self, key, fn, *args) -> None:
         """Run fn(state, *args) in a worker; cancels the task already running for key."""
@@ -159,7 +172,11 @@ class Lane(QObject):
         was_busy = self.is_busy()
         self._live[key] = (serial, state, relay)
         self._relays[serial] = relay
-        self._pool.start(_Job(key, serial, fn, args, state, relay))
+        job = _Job(key, serial, fn, args, state, relay)
+        if self._held:
+            self._queued.append(job)
+        else:
+            self._pool.start(job)
         self.started.emit(key)
         if not was_busy:
             self.busy_changed.emit(True)
@@ -177,6 +194,10 @@ class Lane(QObject):
         if entry is None:
             return False
         entry[1].request_interruption()
+        waiting = [job for job in self._queued if job.serial == entry[0]]
+        for job in waiting:  # never started: nothing will report, so forget it here
+            self._queued.remove(job)
+            self._relays.pop(job.serial, None)
         return True
 
     def cancel_all(self) -> None:
