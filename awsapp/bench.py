@@ -199,6 +199,52 @@ def _cold_start(with_cache: bool) -> float:
             tmp.cleanup()
 
 
+def cohort_csv(path, n_rows: int, seed: int = 18) -> None:
+    """A made-up cohort of `n_rows` measurements with mixed RoM, for the batch bench.
+
+    Each angle is drawn between a stiff shoulder's (a quarter of the normal range) and the
+    normal range, to the goniometer's 5°; heights 150-195 cm, both sides, ten visits per
+    patient. Every row differs, so nothing is served twice from the cache."""
+    import csv
+
+    from awsapp.cohort.batch import INPUT_COLUMNS
+    from awsapp.engine.normative import normative_rom
+
+    rng = np.random.default_rng(seed)
+    normal = normative_rom()
+    with open(path, "w", newline="") as fh:
+        writer = csv.writer(fh)
+        writer.writerow(INPUT_COLUMNS)
+        for i in range(n_rows):
+            patient = i // 10
+            angles = [5 * round(rng.uniform(0.25, 1.0) * getattr(normal, name) / 5)
+                      for name in NAMES]
+            writer.writerow([f"P{patient:04d}", f"{1 + i % 10}.{1 + patient % 12}.2025",
+                             ("left", "right")[patient % 2], 150 + patient % 46, *angles])
+
+
+def batch_benchmark(n_rows: int = 1000, jobs: int | None = None,
+                    threads: int | None = None) -> float:
+    """Seconds for `awsapp batch` of `n_rows` mixed rows at the default settings, nothing
+    cached (a fresh cache folder, shared by the batch's processes)."""
+    from awsapp.cohort.batch import run_batch
+
+    with tempfile.TemporaryDirectory() as tmp:
+        saved = os.environ.get("AWS_CACHE_DIR")
+        os.environ["AWS_CACHE_DIR"] = os.path.join(tmp, "cache")
+        try:
+            cohort_csv(os.path.join(tmp, "in.csv"), n_rows)
+            start = time.perf_counter()
+            run_batch(os.path.join(tmp, "in.csv"), os.path.join(tmp, "out.csv"), Settings(),
+                      jobs=jobs, threads=threads)
+            return time.perf_counter() - start
+        finally:
+            if saved is None:
+                del os.environ["AWS_CACHE_DIR"]
+            else:
+                os.environ["AWS_CACHE_DIR"] = saved
+
+
 def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     healthy = _arm(HEALTHY, side="right")
     sheet = [_arm(row[1:]) for row in TABLE_1] + [healthy]

@@ -13,8 +13,8 @@ import argparse
 import importlib
 import sys
 
-COMMANDS = ("compute", "demo", "import_", "export", "patients", "trash", "sync", "server_init",
-            "report", "bench", "selftest")
+COMMANDS = ("compute", "batch", "demo", "import_", "export", "patients", "trash", "sync",
+            "server_init", "report", "bench", "selftest")
 """Modules under awsapp.cli that provide subcommands (trash: delete and restore), in the
 order `--help` lists them."""
 

@@ -1,0 +1,114 @@
+"""`awsapp batch`: a cohort's CSV of sheet rows computed into one output CSV.
+
+A progress bar (rich) on a terminal; otherwise, as in a script or a log, only the closing
+line. That line goes to stderr, so `--json-lines` keeps stdout for one JSON object per row.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from awsapp.cli import UsageError
+from awsapp.engine.settings import MODELS, Settings
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("batch", help="compute a cohort's CSV of measurements",
+                       description="Compute every row of a CSV (patient_id, date, side, "
+                                   "height_cm, flexion, retroflexion, abduction, adduction, "
+                                   "external_rotation, internal_rotation; optional "
+                                   "elbow_flexion, elbow_extension, mode; any other column "
+                                   "is carried through). A rerun with the same --out "
+                                   "resumes; Ctrl-C keeps the rows already done.")
+    p.add_argument("input", metavar="IN.csv")
+    p.add_argument("--out", required=True, metavar="OUT.csv")
+    p.add_argument("--model", default=Settings.model, choices=MODELS)
+    p.add_argument("--rel-error", default=Settings.rel_error, metavar="NU",
+                   help="stop when the relative change (and error) is below NU (0.10)")
+    p.add_argument("--jobs", metavar="N",
+                   help="processes (default: one per core, the fastest split measured)")
+    p.add_argument("--json-lines", action="store_true",
+                   help="also print each row as one JSON object on stdout")
+    p.set_defaults(run=run)
+
+
+def _settings(args) -> Settings:
+    try:
+        return Settings(model=args.model, rel_error=float(args.rel_error))
+    except ValueError as exc:
+        message = str(exc) if "must" in str(exc) else f"not a number: '{args.rel_error}'"
+        raise UsageError(f"rel-error: {message}") from None
+
+
+def _jobs(text) -> int | None:
+    if text is None:
+        return None
+    try:
+        jobs = int(text)
+    except ValueError:
+        raise UsageError(f"jobs: not a whole number: '{text}'") from None
+    if not 1 <= jobs <= 256:
+        raise UsageError("jobs: must be between 1 and 256")
+    return jobs
+
+
+TEXT_RESULTS = ("model", "method", "engine_version", "row_key", "error")
+
+
+def _json_value(name: str, text: str):
+    """A written cell as JSON: the input's columns as they were typed, the computed numbers
+    as numbers (empty: null), the settings as an object."""
+    from awsapp.cohort.batch import RESULT_COLUMNS
+
+    if name not in RESULT_COLUMNS or name in TEXT_RESULTS:
+        return text
+    if name == "settings":
+        return json.loads(text) if text else None
+    if name == "converged":
+        return {"true": True, "false": False}.get(text)
+    if not text:
+        return None
+    return int(text) if text.lstrip("-").isdigit() else float(text)
+
+
+def run(args) -> int:
+    from awsapp.cohort.batch import BatchInputError, run_batch
+
+    settings = _settings(args)
+    jobs = _jobs(args.jobs)
+    source, out = Path(args.input), Path(args.out)
+    if source.resolve() == out.resolve():
+        raise UsageError("--out must not be the input file")
+
+    def print_row(record: dict) -> None:
+        if args.json_lines:
+            print(json.dumps({k: _json_value(k, v) for k, v in record.items()},
+                             ensure_ascii=False), flush=True)
+
+    bar = None
+    if sys.stderr.isatty():
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
+
+        bar = Progress("batch", BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(),
+                       transient=True, console=_stderr_console())
+    try:
+        if bar is None:
+            summary = run_batch(source, out, settings, jobs, on_row=print_row)
+        else:
+            with bar:
+                task = bar.add_task("rows", total=None)
+                summary = run_batch(source, out, settings, jobs, on_row=print_row,
+                                    progress=lambda done, total: bar.update(
+                                        task, completed=done, total=total))
+    except BatchInputError as exc:
+        raise UsageError(str(exc)) from None
+    print(f"awsapp batch: {summary.line(out)}", file=sys.stderr)
+    return 130 if summary.interrupted else 0
+
+
+def _stderr_console():
+    from rich.console import Console
+
+    return Console(stderr=True)
