@@ -245,7 +245,13 @@ def batch_benchmark(n_rows: int = 1000, jobs: int | None = None,
                 os.environ["AWS_CACHE_DIR"] = saved
 
 
-def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
+def run_benchmark(as_json: bool = False, repeat: int = 5, only_batch: bool = False) -> int:
+    if only_batch:
+        seconds = batch_benchmark()
+        print(json.dumps({"batch_1000_rows_s": seconds, "cpu_count": os.cpu_count()})
+              if as_json else f"{'batch of 1 000 mixed rows, default settings':52s} "
+                              f"{seconds:8.1f} s")
+        return 0
     healthy = _arm(HEALTHY, side="right")
     sheet = [_arm(row[1:]) for row in TABLE_1] + [healthy]
     compute(healthy, PAPER_SETTINGS, cache=None)  # compile / load the kernels
@@ -283,6 +289,7 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
         "speedup_vs_plain": plain_s / paper_s,
         "training_gains_cold_s": training_s,
         "training_gains_top": gains[0].text,
+        "batch_1000_rows_s": batch_benchmark(),
         "cold_start_cached_s": _cold_start(True),
         "cold_start_uncached_s": _cold_start(False),
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
@@ -306,6 +313,8 @@ def run_benchmark(as_json: bool = False, repeat: int = 5) -> int:
     print(f"{'speed-up over plain numpy':52s} {report['speedup_vs_plain']:8.0f} x")
     print(f"{'training gains, cold (V1, default settings)':52s} {training_s:8.1f} s   "
           f"{gains[0].text}")
+    print(f"{'batch of 1 000 mixed rows, default settings':52s} "
+          f"{report['batch_1000_rows_s']:8.1f} s")
     print(f"{'cold start, kernels cached / not cached':52s} "
           f"{report['cold_start_cached_s']:5.1f} s / {report['cold_start_uncached_s']:.1f} s")
     print(f"{'peak memory':52s} {report['peak_rss_mb']:8.0f} MB")

@@ -12,6 +12,8 @@ def add_parser(sub) -> None:
     p.add_argument("--server", metavar="URL",
                    help="time search and sync on this clinic server instead (it is seeded "
                         "once with 10 000 BENCH- patients of 12 visits)")
+    p.add_argument("--batch", action="store_true",
+                   help="only the cohort line: 1 000 mixed rows through `awsapp batch`")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run)
 
@@ -20,7 +22,7 @@ def run(args) -> int:
     if args.server is None:
         from awsapp.bench import run_benchmark
 
-        return run_benchmark(as_json=args.json)
+        return run_benchmark(as_json=args.json, only_batch=args.batch)
     from awsapp.bench_server import print_report, run_server_bench
     from awsapp.records.database import DatabaseError
     from awsapp.records.storage import is_server_target

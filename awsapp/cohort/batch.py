@@ -306,7 +306,8 @@ def run_batch(path, out, settings: Settings | None = None, jobs: int | None = No
         writer = csv.DictWriter(fh, header, extrasaction="ignore")
 
         def emit(r: _Row, results: dict) -> None:
-            record = {**r.values, **{k: _cell(v) for k, v in results.items()},
+            record = {**dict.fromkeys(header, ""), **r.values,
+                      **{k: _cell(v) for k, v in results.items()},
                       "row": str(r.number), "row_key": r.key}
             writer.writerow(record)
             fh.flush()

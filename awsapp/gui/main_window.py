@@ -295,6 +295,10 @@ class MainWindow(QMainWindow):
         self.act_sync.setStatusTip(self.tr("Send this laptop's changes to the clinic's server "
                                            "and receive everyone else's"))
         self.act_sync.triggered.connect(self.show_sync)
+        self.act_cohort = QAction(self.tr("C&ohort…"), self)
+        self.act_cohort.setStatusTip(self.tr("All patients at once: volumes over time, "
+                                             "filters, exports"))
+        self.act_cohort.triggered.connect(self.show_cohort)
         if self.db is None:
             for act in (self.act_open, self.act_save, self.act_trash, self.act_sync):
                 act.setEnabled(False)
@@ -313,7 +317,8 @@ class MainWindow(QMainWindow):
                 0, lambda: self.set_language(lang)))
         self._actions = [self.act_new, self.act_open, self.act_save, self.act_save_file,
                          self.act_print, self.act_compute, self.act_help, self.act_exit,
-                         self.act_demo, self.act_trash, self.act_sync, self.language_actions]
+                         self.act_demo, self.act_trash, self.act_sync, self.act_cohort,
+                         self.language_actions]
 
         menu = QMenuBar(self)
         self.setMenuBar(menu)  # a rebuild's new menu bar replaces (and deletes) the old
@@ -324,6 +329,7 @@ class MainWindow(QMainWindow):
         file_menu.addSeparator()
         file_menu.addAction(self.act_sync)
         file_menu.addAction(self.act_trash)
+        file_menu.addAction(self.act_cohort)
         file_menu.addAction(self.act_demo)
         file_menu.addSeparator()
         file_menu.addAction(self.act_exit)
@@ -629,6 +635,17 @@ class MainWindow(QMainWindow):
             self.load_patient(stored)
             self.statusBar().showMessage(self.tr("This patient was updated from the clinic"),
                                          5000)
+
+    def show_cohort(self) -> None:
+        """File ▸ Cohort…: every patient in the database (the edits so far saved first), or
+        a batch output opened in the window when there is no database."""
+        from .cohort import CohortWindow
+
+        if self.db is not None:
+            self.autosave()
+        dialog = CohortWindow(self.db, self)
+        dialog.exec()
+        dialog.deleteLater()
 
     def show_deleted(self) -> None:
         """File ▸ Deleted patients…: restore patients from the trash."""

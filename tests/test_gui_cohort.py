@@ -1,0 +1,126 @@
+"""File ▸ Cohort…: the database's patients in a table, filtered, plotted and exported."""
+
+import csv
+import datetime as dt
+import xml.etree.ElementTree as ET
+
+import pytest
+from PySide6.QtCore import QDate
+from PySide6.QtGui import QColor, QImage
+
+from awsapp.engine.normative import normative_reference
+from awsapp.engine.settings import Settings
+from awsapp.engine.workspace import compute
+from awsapp.gui.cohort import CohortWindow
+from awsapp.gui.cohort_plot import PALETTE, nice_ticks
+from awsapp.records.demo import demo_patient
+from awsapp.records.patient import Patient, Visit
+from tests.gui_support import WAIT_MS
+
+
+def _cuff_patient() -> Patient:
+    def visit(day, fl, abd):
+        return Visit(date=day, flexion=fl, retroflexion=40, abduction=abd, adduction=10,
+                     external_rotation=45, internal_rotation=50)
+
+    return Patient(name="A. B.", register_number="R-7", diagnosis="Rotator cuff repair",
+                   side="right", height_cm=160.0,
+                   visits=[visit(dt.date(2024, 1, 10), 90, 80),
+                           visit(dt.date(2024, 3, 10), 150, 140)])
+
+
+def expected(patient):
+    """Each visit's volume and the normal arm's, computed here (the window's workers then
+    take them from the same result cache)."""
+    normal = normative_reference(patient.height_cm, patient.side, Settings()).volume_dm3
+    return {v.date: (compute(patient.visit_inputs(v), Settings()).volume_dm3, normal)
+            for v in patient.visits}
+
+
+def column(w, name):
+    from awsapp.cohort.series import TABLE_COLUMNS
+
+    j = TABLE_COLUMNS.index(name)
+    return [w.table.item(i, j).text() for i in range(w.table.rowCount())]
+
+
+def test_the_table_filters_plots_and_exports(qtbot, db, tmp_path):
+    demo, cuff = demo_patient(), _cuff_patient()
+    want = {"DEMO-2004": expected(demo), "R-7": expected(cuff)}
+    db.save_patient(demo)
+    db.save_patient(cuff)
+    w = CohortWindow(db)
+    qtbot.addWidget(w)
+    w.show()
+    qtbot.waitUntil(lambda: all(r.volume_dm3 is not None for r in w.rows), timeout=WAIT_MS)
+    assert w.table.rowCount() == 5
+    for row in w.rows:
+        volume, normal = want[row.patient][row.date]
+        assert row.volume_dm3 == volume
+        assert row.v_per_h3 == pytest.approx(volume / 1000 / (row.height_cm / 100) ** 3)
+        assert row.pct_normal == pytest.approx(100 * volume / normal)
+
+    qtbot.keyClicks(w.diagnosis, "CUFF")  # any case
+    assert column(w, "patient") == ["R-7", "R-7"]
+    w.diagnosis.clear()
+    w.side.setCurrentIndex(w.side.findData("left"))
+    assert set(column(w, "patient")) == {"DEMO-2004"}
+    w.side.setCurrentIndex(w.side.findData(""))
+    w.date_from.setDate(QDate(2002, 7, 10))
+    w.date_to.setDate(QDate(2023, 12, 31))
+    assert sorted(column(w, "date")) == ["2002-07-19", "2002-08-05"]
+    w.date_from.setDate(w.date_from.minimumDate())
+    w.date_to.setDate(QDate.currentDate())
+    assert w.table.rowCount() == 5
+
+    w.measure.setCurrentIndex(w.measure.findData("pct_normal"))
+    lines = w.plot.lines
+    assert list(lines) == ["DEMO-2004 (left)", "R-7 (right)"]
+    assert [d for d, _ in lines["DEMO-2004 (left)"]] == [0, 15, 32]  # days since 4.7.2002
+    assert [d for d, _ in lines["R-7 (right)"]] == [0, 60]
+    late, normal = want["R-7"][dt.date(2024, 3, 10)]
+    assert lines["R-7 (right)"][1][1] == pytest.approx(100 * late / normal)
+
+    w.export_table(tmp_path / "cohort.csv")
+    with open(tmp_path / "cohort.csv", newline="") as fh:
+        exported = list(csv.DictReader(fh))
+    assert [r["patient"] for r in exported] == column(w, "patient")
+    cuff_row = next(r for r in exported if r["date"] == "2024-03-10")
+    assert cuff_row["side"] == "right" and cuff_row["diagnosis"] == "Rotator cuff repair"
+    assert float(cuff_row["volume_dm3"]) == pytest.approx(late, abs=0.05)
+    assert float(cuff_row["pct_normal"]) == pytest.approx(lines["R-7 (right)"][1][1], abs=0.05)
+
+    assert w.export_plot(tmp_path / "plot.png")
+    image = QImage(str(tmp_path / "plot.png"))
+    assert (image.width(), image.height()) == (1200, 800)
+    colours = {image.pixelColor(x, y).name() for x in range(0, 1200, 2)
+               for y in range(0, 800, 2)}
+    assert PALETTE[0] in colours and PALETTE[1] in colours  # both lines are drawn
+    assert QColor("white").name() in colours
+
+    assert w.export_plot(tmp_path / "plot.svg")
+    svg = ET.parse(tmp_path / "plot.svg").getroot()
+    text = " ".join("".join(e.itertext()) for e in svg.iter() if e.tag.endswith("text"))
+    assert "DEMO-2004 (left)" in text and "R-7 (right)" in text
+    assert "Days since the first visit" in text and "% of the normal arm" in text
+    strokes = {e.get("stroke") for e in svg.iter() if e.get("stroke")}
+    assert PALETTE[0] in strokes and PALETTE[1] in strokes
+    w.tasks.shutdown()
+
+
+def test_a_batch_output_opens_in_the_window(qtbot, tmp_path):
+    path = tmp_path / "out.csv"
+    path.write_text("patient_id,date,side,height_cm,diagnosis,volume_dm3,error_dm3,"
+                    "normal_dm3,error\n"
+                    "S1,1.2.2024,left,200,stroke,400,4,800,\n"
+                    "S1,1.3.2024,left,200,stroke,600,6,800,\n"
+                    "S2,5.2.2024,right,150,stroke,,,,flexion: Fl. is empty\n")
+    w = CohortWindow(None)
+    qtbot.addWidget(w)
+    assert not w.database_button.isEnabled()
+    assert w.load_batch(path)
+    assert w.table.rowCount() == 3
+    assert column(w, "v_per_h3") == ["0.0500", "0.0750", ""]  # 400 dm³ / (2 m)³
+    assert column(w, "error") == ["", "", "flexion: Fl. is empty"]
+    assert w.plot.lines == {"S1 (left)": [(0, 0.05), (29, 0.075)]}
+    assert nice_ticks(0.075) == pytest.approx([0.0, 0.02, 0.04, 0.06, 0.08])
