@@ -59,6 +59,8 @@ SAME_IN_BOTH = {
     "Add.": "sheet abbreviation of addukcija, the same in Slovenian",
     "{name} — {title}": "only arranges two translated parts",
     "RSA": "the literature's abbreviation of relative surface area (Kurillo et al.)",
+    "V / H³": "the cohort table's formula of the volume normalised by height",
+    "± (dm³)": "the cohort table's error column: the sheet's sign and unit",
 }
 """Messages whose Slovenian text is the English one, each with the reason."""
 

@@ -65,6 +65,169 @@
     </message>
 </context>
 <context>
+    <name>CohortWindow</name>
+    <message>
+        <source>Cohort</source>
+        <translation>Skupina</translation>
+    </message>
+    <message>
+        <source>Patients in the database</source>
+        <translation>Pacienti v bazi</translation>
+    </message>
+    <message>
+        <source>Open a batch output…</source>
+        <translation>Odpri izhod paketnega izračuna …</translation>
+    </message>
+    <message>
+        <source>Diagnosis contains…</source>
+        <translation>Diagnoza vsebuje …</translation>
+    </message>
+    <message>
+        <source>Both sides</source>
+        <translation>Obe strani</translation>
+    </message>
+    <message>
+        <source>Left</source>
+        <translation>Leva</translation>
+    </message>
+    <message>
+        <source>Right</source>
+        <translation>Desna</translation>
+    </message>
+    <message>
+        <source>any date</source>
+        <translation>kadarkoli</translation>
+    </message>
+    <message>
+        <source>V / H³ (volume per height cubed)</source>
+        <translation>V / H³ (prostornina na kub višine)</translation>
+    </message>
+    <message>
+        <source>% of the normal arm (AAOS)</source>
+        <translation>% normalne roke (AAOS)</translation>
+    </message>
+    <message>
+        <source>Diagnosis</source>
+        <translation>Diagnoza</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>od</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>do</translation>
+    </message>
+    <message>
+        <source>Plot</source>
+        <translation>Graf</translation>
+    </message>
+    <message>
+        <source>Export table…</source>
+        <translation>Izvozi tabelo …</translation>
+    </message>
+    <message>
+        <source>Export plot…</source>
+        <translation>Izvozi graf …</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Zapri</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Pacient</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Ime</translation>
+    </message>
+    <message>
+        <source>Side</source>
+        <translation>Stran</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Height (cm)</source>
+        <translation>Višina (cm)</translation>
+    </message>
+    <message>
+        <source>Volume (dm³)</source>
+        <translation>Prostornina (dm³)</translation>
+    </message>
+    <message>
+        <source>± (dm³)</source>
+        <translation>± (dm³)</translation>
+    </message>
+    <message>
+        <source>V / H³</source>
+        <translation>V / H³</translation>
+    </message>
+    <message>
+        <source>% of normal</source>
+        <translation>% normalne</translation>
+    </message>
+    <message>
+        <source>Problem</source>
+        <translation>Težava</translation>
+    </message>
+    <message>
+        <source>{path} cannot be read: {reason}</source>
+        <translation>{path} ni mogoče prebrati: {reason}</translation>
+    </message>
+    <message>
+        <source>Open a batch output</source>
+        <translation>Odpri izhod paketnega izračuna</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Datoteke CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>left</source>
+        <translation>leva</translation>
+    </message>
+    <message>
+        <source>right</source>
+        <translation>desna</translation>
+    </message>
+    <message>
+        <source>Days since the first visit</source>
+        <translation>Dnevi od prvega obiska</translation>
+    </message>
+    <message>
+        <source>No volumes to plot yet</source>
+        <translation>Še ni prostornin za graf</translation>
+    </message>
+    <message>
+        <source>{shown} of {total} measurements, {patients} patients</source>
+        <translation>{shown} od {total} meritev, pacientov: {patients}</translation>
+    </message>
+    <message>
+        <source>; computing {n}…</source>
+        <translation>; računam še {n} …</translation>
+    </message>
+    <message>
+        <source>Export table</source>
+        <translation>Izvozi tabelo</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Izvozi graf</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.svg)</source>
+        <translation>Slike (*.png *.svg)</translation>
+    </message>
+    <message>
+        <source>The plot could not be saved to {path}</source>
+        <translation>Grafa ni bilo mogoče shraniti v {path}</translation>
+    </message>
+</context>
+<context>
     <name>ComparisonBox</name>
     <message>
         <source>against</source>
@@ -702,6 +865,14 @@
     <message>
         <source>Send this laptop&apos;s changes to the clinic&apos;s server and receive everyone else&apos;s</source>
         <translation>Pošlji spremembe s tega prenosnika na strežnik ambulante in prejmi spremembe drugih</translation>
+    </message>
+    <message>
+        <source>C&amp;ohort…</source>
+        <translation>&amp;Skupina …</translation>
+    </message>
+    <message>
+        <source>All patients at once: volumes over time, filters, exports</source>
+        <translation>Vsi pacienti hkrati: prostornine skozi čas, filtri, izvozi</translation>
     </message>
     <message>
         <source>The patient database could not be opened (see the status bar)</source>
