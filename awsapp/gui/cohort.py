@@ -98,10 +98,12 @@ class CohortWindow(QDialog):
             self.side.addItem(text, value)
         self.date_from = QDateEdit(objectName="cohort_from", calendarPopup=True)
         self.date_from.setMinimumDate(EARLIEST)
+        self.date_from.setDisplayFormat("d.M.yyyy")  # as the sheet writes dates
         self.date_from.setSpecialValueText(self.tr("any date"))
         self.date_from.setDate(EARLIEST)
         self.date_to = QDateEdit(objectName="cohort_to", calendarPopup=True)
         self.date_to.setMinimumDate(EARLIEST)
+        self.date_to.setDisplayFormat("d.M.yyyy")
         self.date_to.setDate(QDate.currentDate())
         self.measure = QComboBox(objectName="cohort_measure")
         self.measure.addItem(self.tr("V / H³ (volume per height cubed)"), "v_per_h3")
