@@ -124,3 +124,22 @@ def test_a_batch_output_opens_in_the_window(qtbot, tmp_path):
     assert column(w, "error") == ["", "", "flexion: Fl. is empty"]
     assert w.plot.lines == {"S1 (left)": [(0, 0.05), (29, 0.075)]}
     assert nice_ticks(0.075) == pytest.approx([0.0, 0.02, 0.04, 0.06, 0.08])
+
+
+def test_file_menu_opens_the_cohort_window(db_window, qtbot):
+    from PySide6.QtCore import QTimer
+    from PySide6.QtWidgets import QApplication
+
+    file_menu = db_window.menuBar().actions()[0].menu()
+    assert db_window.act_cohort in file_menu.actions()
+    seen = []
+
+    def look():
+        dialog = QApplication.activeModalWidget()
+        seen.append((type(dialog).__name__, dialog.windowTitle(), dialog.db is db_window.db,
+                     dialog.table.rowCount()))
+        dialog.reject()
+
+    QTimer.singleShot(0, look)
+    db_window.act_cohort.trigger()  # a modal window: `look` closes it
+    assert seen == [("CohortWindow", "Cohort", True, 0)]
