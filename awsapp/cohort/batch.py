@@ -68,10 +68,10 @@ def default_jobs() -> int:
 def _threads(jobs: int) -> int:
     """Engine threads per process: the cores shared out among the processes.
 
-    Measured on the 2-core development machine (README, "Cohorts"): two processes of one
-    thread each beat one process of two threads, because a row's work has serial parts
-    (the refinement between kernels, RSA, indices, the cache) that a second process fills
-    and a second engine thread does not."""
+    Measured on the 2-core development machine (README, "Cohorts"): a second engine thread
+    made one row 1.26x faster on a quiet machine (only the kernels use it; the refinement
+    between them, RSA, indices and the cache run on one) and no faster when the cores were
+    busy, while a second process computes a whole second row; so one thread per process."""
     return max(1, (os.cpu_count() or 1) // jobs)
 
 
