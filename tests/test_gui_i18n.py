@@ -63,6 +63,8 @@ SAME_IN_BOTH = {
     "Sag.": "the Measured tab's abbreviation of sagittal (sagitalna), the same in Slovenian",
     "Hor.": "the Measured tab's abbreviation of horizontal (horizontalna), the same in "
             "Slovenian",
+    "V / H³": "the cohort table's formula of the volume normalised by height",
+    "± (dm³)": "the cohort table's error column: the sheet's sign and unit",
 }
 """Messages whose Slovenian text is the English one, each with the reason."""
 

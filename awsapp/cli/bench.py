@@ -17,6 +17,8 @@ def add_parser(sub) -> None:
                    help="time the window instead: the event-loop gaps while a visit is "
                         "typed, the language switched and a patient opened (needs a display, "
                         "e.g. xvfb-run -a)")
+    p.add_argument("--batch", action="store_true",
+                   help="only the cohort line: 1 000 mixed rows through `awsapp batch`")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run)
 
@@ -36,7 +38,7 @@ def run(args) -> int:
     if args.server is None:
         from awsapp.bench import run_benchmark
 
-        return run_benchmark(as_json=args.json)
+        return run_benchmark(as_json=args.json, only_batch=args.batch)
     from awsapp.bench_server import print_report, run_server_bench
     from awsapp.records.database import DatabaseError
     from awsapp.records.storage import is_server_target
