@@ -8,7 +8,6 @@ workers (`import_measured`, `measured_of_row`); the row keeps the record
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt
 from PySide6.QtWidgets import (
     QComboBox,
     QDialog,
@@ -21,11 +20,11 @@ from PySide6.QtWidgets import (
     QLineEdit,
     QPushButton,
     QTableWidget,
-    QTableWidgetItem,
     QVBoxLayout,
     QWidget,
 )
 
+from .figure_table import set_figures, shown_figures
 from .i18n import number
 from .tasks import Refused
 
@@ -146,13 +145,8 @@ class MeasuredBox(QWidget):
             values += ["–" if planes[p]["dice"] is None else number(planes[p]["dice"], ".2f")
                        for p in ("frontal", "sagittal", "horizontal")]
             values.append(number(data["rsa_measured"]["total"], ".2f"))
-            for c, text in enumerate(values):
-                item = QTableWidgetItem(text)
-                item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-                self.table.setItem(r, c, item)
+            set_figures(self.table, r, values)
 
     def values(self) -> dict[str, list[str]]:
         """What the table shows: row key -> its cells as text (for tests)."""
-        return {self.table.verticalHeaderItem(r).text():
-                [self.table.item(r, c).text() for c in range(self.table.columnCount())]
-                for r in range(self.table.rowCount())}
+        return shown_figures(self.table)

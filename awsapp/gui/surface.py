@@ -8,18 +8,17 @@ has no line.
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt
 from PySide6.QtWidgets import (
     QHeaderView,
     QLabel,
     QTableWidget,
-    QTableWidgetItem,
     QVBoxLayout,
     QWidget,
 )
 
 from awsapp.engine.rsa import QUADRANTS
 
+from .figure_table import set_figures, shown_figures
 from .i18n import number
 
 
@@ -55,13 +54,8 @@ class SurfaceBox(QWidget):
         self.table.setVerticalHeaderLabels([key for key, _ in rows])
         for r, (_key, rsa) in enumerate(rows):
             values = [rsa["total"]] + [rsa["quadrants"][q] for q in QUADRANTS]
-            for c, value in enumerate(values):
-                item = QTableWidgetItem(number(value, ".2f"))
-                item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-                self.table.setItem(r, c, item)
+            set_figures(self.table, r, [number(value, ".2f") for value in values])
 
     def values(self) -> dict[str, list[str]]:
         """What the table shows: row key -> [total, Q1..Q4] as text (for tests)."""
-        return {self.table.verticalHeaderItem(r).text():
-                [self.table.item(r, c).text() for c in range(self.table.columnCount())]
-                for r in range(self.table.rowCount())}
+        return shown_figures(self.table)
