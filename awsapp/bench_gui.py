@@ -60,9 +60,21 @@ def _measured(app, window, action, begun=lambda: True) -> dict:
 
 def run_gui_bench() -> dict:
     """Open the window, do the three things, return their figures."""
-    folder = Path(tempfile.mkdtemp(prefix="aws-bench-gui-"))
-    os.environ["AWS_CACHE_DIR"] = str(folder / "cache")
-    os.environ["AWS_DATA_DIR"] = str(folder / "data")
+    with tempfile.TemporaryDirectory(prefix="aws-bench-gui-") as tmp:
+        saved = {k: os.environ.get(k) for k in ("AWS_CACHE_DIR", "AWS_DATA_DIR")}
+        os.environ["AWS_CACHE_DIR"] = str(Path(tmp) / "cache")
+        os.environ["AWS_DATA_DIR"] = str(Path(tmp) / "data")
+        try:
+            return _run_in(Path(tmp))
+        finally:
+            for key, value in saved.items():
+                if value is None:
+                    os.environ.pop(key, None)
+                else:
+                    os.environ[key] = value
+
+
+def _run_in(folder: Path) -> dict:
     os.environ.setdefault("QT_API", "pyside6")
     from PySide6.QtWidgets import QApplication
 

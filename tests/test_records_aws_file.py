@@ -255,3 +255,31 @@ def test_typed_cells_round_trip_and_count_as_missing_for_the_engine(tmp_path):
     patient.healthy.typed.clear()
     assert patient.healthy_inputs() is None  # nothing typed: no healthy row
     assert patient.visit_inputs(patient.visits[0]).rom.flexion == 100
+
+
+def test_measured_points_are_compact_and_a_too_large_file_is_not_written(tmp_path, monkeypatch):
+    """A visit's 5000 measured points take under 200 kB (one line each), so twelve such
+    visits still read back; a patient the reader would refuse as too large is never
+    written, and says why."""
+    import dataclasses
+
+    import numpy as np
+
+    from tests.records_samples import MEASURED
+
+    rng = np.random.default_rng(4)
+    points = np.round(rng.uniform(-70, 70, (5000, 3)), 2).tolist()
+    measured = dict(MEASURED, points_cm=points, planes=None, frames=5000)
+    patient = demo_patient()
+    first = patient.visits[0]
+    patient.visits = [dataclasses.replace(first, measured=measured) for _ in range(12)]
+    one_visit = len(aws_file.dumps(dataclasses.replace(patient, visits=patient.visits[:1])))
+    assert one_visit < 200_000
+    path = tmp_path / "measured.aws"
+    save_patient(patient, path)
+    back = load_patient(path)
+    assert back.visits[11].measured["points_cm"] == points
+    monkeypatch.setattr(aws_file, "MAX_FILE_BYTES", 1_000_000)
+    with pytest.raises(aws_file.PatientDataError, match="more than the 0 MB|nothing was written"):
+        save_patient(patient, tmp_path / "big.aws")
+    assert not (tmp_path / "big.aws").exists()

@@ -653,3 +653,19 @@ def test_the_server_key_never_holds_the_password(tmp_path):
         "postgresql://ana@db.clinic:5433/aws?sslmode=require"
     assert server_key("service=clinic") == "service=clinic"
     assert server_key(str(tmp_path / "s.sqlite3")) == str((tmp_path / "s.sqlite3").resolve())
+
+
+def test_a_base_stored_before_measured_reach_existed_reads_as_the_same_content():
+    """A sync base written by the version before `.aws` 5 has no "measured" in its visits;
+    read back it must equal the same patient now, or every patient edited on both sides
+    after the upgrade would look changed in every visit and need the therapist."""
+    import json
+
+    from awsapp.records import sync
+    from awsapp.records.demo import demo_patient
+
+    patient = demo_patient()
+    old = json.loads(sync.content_json(patient))
+    for visit in old["visits"] + [old["healthy"]]:
+        del visit["measured"]
+    assert sync._stripped(json.dumps(old)) == sync._content(patient)

@@ -185,10 +185,12 @@ def measure(inputs: ArmInputs, settings: Settings, threads: int | None = None) -
         result = compute(inputs, settings, threads=threads)
         normal = normative_reference(inputs.height_cm, inputs.side, settings,
                                      segments_cm=inputs.segments_cm)
+        rsa = relative_surface_area(inputs, settings)
+        targets = reachable_targets(inputs, settings, compute_fn=lambda i, s: result)
     except MemoryBudgetError as exc:
         return {"error": str(exc)}
-    rsa = relative_surface_area(inputs, settings)
-    targets = reachable_targets(inputs, settings, compute_fn=lambda i, s: result)
+    except Exception as exc:  # noqa: BLE001 (one row's failure must not end the others)
+        return {"error": f"not computed: {type(exc).__name__}: {' '.join(str(exc).split())}"}
     parts = result.indices["parts_pct"]
     out = {
         "volume_dm3": result.volume_dm3, "error_dm3": result.error_dm3,
@@ -247,7 +249,8 @@ def _existing(out: Path, wanted: set[str]) -> tuple[dict[str, dict], int]:
             old = [r for r in reader if None not in r.values() and None not in r]
     except (OSError, UnicodeDecodeError, csv.Error) as exc:
         raise BatchInputError(f"{out}: cannot read the earlier output ({exc})") from None
-    kept = {r["row_key"]: r for r in old if r["row_key"] in wanted}
+    # a row that failed is tried again (its reason may be gone: another --rel-error, memory)
+    kept = {r["row_key"]: r for r in old if r["row_key"] in wanted and not r.get("error")}
     return kept, len(old) - len(kept)
 
 

@@ -76,6 +76,8 @@ TYPING_PAUSE_MS = 700
 """The 3-D view draws only once the keys have paused this long: a render takes the GUI
 thread (the only one that may touch VTK) for 0.1-1 s on a loaded laptop, and a key pressed
 meanwhile would wait for it."""
+IMPORT_PREFIX = "import "
+"""The measured lane's key of a row's import (the row's own key computes its figures)."""
 AFTER_DRAWING = ("compare", "train", "rsa")
 """Lanes held while the 3-D view is being drawn: with Mesa's software renderer a render
 needs both cores, and with these workers beside it a render of the demo took 53-126 ms
@@ -833,6 +835,8 @@ class MainWindow(QMainWindow):
             backups = self.db.backup_dir
         else:  # the clinic server keeps its own backups; no database: where they would be
             backups = None if self.db is not None else paths.data_dir() / "backups"
+        if getattr(self, "about", None) is not None:
+            self.about.deleteLater()  # the one opened before
         self.about = AboutDialog(self, backups=backups)
         self.about.open()
 
@@ -925,8 +929,10 @@ class MainWindow(QMainWindow):
         key, path, wrist, shoulder, offset = dialog.choice()
         if not path:
             return
-        self.tasks.lane("measured").start(key, import_measured, self.results.outcome(key),
-                                          path, wrist, shoulder, offset)
+        # its own key: an edit of the row meanwhile cancels the row's figures, not the import
+        self.tasks.lane("measured").start(IMPORT_PREFIX + key, import_measured,
+                                          self.results.outcome(key), path, wrist, shoulder,
+                                          offset)
 
     def _update_measured(self, key: str) -> None:
         outcome = self.results.outcome(key)
@@ -939,18 +945,21 @@ class MainWindow(QMainWindow):
             self.tasks.lane("measured").start(key, measured_of_row, outcome, record)
         self._show_measured()
 
-    def _on_measured(self, key, answer: tuple) -> None:
+    def _on_measured(self, lane_key: str, answer: tuple) -> None:
         outcome, record, _figures = answer
-        if outcome is not self.results.outcome(key):
-            return
-        row = self.table.row(key)
-        if row.measured is not record:  # a new import: the row keeps it, and it is saved
-            row.measured = record
+        key = lane_key.removeprefix(IMPORT_PREFIX)
+        if lane_key != key:  # a new import: the row keeps it, and it is saved
+            self.table.row(key).measured = record
             self._mark_dirty()
             self.autosave()
+            self.compare_tabs.setCurrentWidget(self.measured)
+            if outcome is not self.results.outcome(key):  # the row changed meanwhile
+                self._update_measured(key)  # its figures against what it holds now
+                return
+        if outcome is not self.results.outcome(key):
+            return
         self._measured[key] = answer
         self._show_measured()
-        self.compare_tabs.setCurrentWidget(self.measured)
         self._redraw()
 
     def _measured_failed(self, message: str) -> None:
@@ -1135,8 +1144,8 @@ class MainWindow(QMainWindow):
         self._toolbar.deleteLater()
 
     def _stop_work(self) -> None:
-        """Every lane's tasks cancelled and their threads ended, the 3-D view closed: what a
-        rebuild and closing the window both need."""
+        """Every lane's tasks cancelled and their threads ended, the 3-D view closed: what
+        closing the window needs (a language switch keeps the view: `_teardown`)."""
         self.results.reset()  # its timers would start rows again
         self.tasks.shutdown()
         self.view.close_plotter()

@@ -8,6 +8,8 @@ workers (`import_measured`, `measured_of_row`); the row keeps the record
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from PySide6.QtWidgets import (
     QComboBox,
     QDialog,
@@ -35,9 +37,12 @@ def import_measured(state, outcome, path: str, wrist: str, shoulder: str, offset
                     ) -> tuple[object, dict, dict]:
     """Task: read and place a recording for a row's computed arm, and compare it.
     Returns (outcome, record, figures); a file that cannot be placed is Refused."""
+    import csv
+
     from awsapp.measured.placement import load_measured, parse_markers, parse_offset
     from awsapp.measured.readers import MeasuredFileError
     from awsapp.measured.record import record_of
+    from awsapp.records.measured_data import MeasuredDataError
 
     seg = outcome.inputs.segments
     try:
@@ -46,9 +51,13 @@ def import_measured(state, outcome, path: str, wrist: str, shoulder: str, offset
         placed = load_measured(path, outcome.inputs.side, seg.shoulder_girdle, seg.reach,
                                wrist=markers, shoulder=shoulder.strip() or None,
                                shoulder_offset=at)
-    except MeasuredFileError as exc:
+        record = record_of(path, placed, markers, shoulder.strip() or None, at)
+    except (MeasuredFileError, MeasuredDataError) as exc:
         raise Refused(str(exc)) from None
-    record = record_of(path, placed, markers, shoulder.strip() or None, at)
+    except (csv.Error, OSError, ValueError, KeyError, IndexError) as exc:
+        # what a reader library says of a file broken in a way no check foresaw
+        raise Refused(f"{Path(path).name}: cannot be read ({type(exc).__name__}: "
+                      f"{' '.join(str(exc).split())[:120]})") from None
     return outcome, record, measured_of_row(state, outcome, record)[2]
 
 

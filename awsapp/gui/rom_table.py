@@ -170,13 +170,15 @@ class RomRow(QWidget):
             self.blockSignals(False)
 
     def to_visit(self, numbers: dict[str, float] | None) -> Visit | None:
-        """The row as a Visit; None if no cell holds text.
+        """The row as a Visit; None if no cell holds text (and a cleared row lets go of
+        its measured reach).
 
         `numbers` maps field -> parsed value for the cells that hold a valid number. A cell
         holds its value or its text, never both: every other non-empty cell, and a date
         that is not valid, is kept in `typed` exactly as typed, so nothing typed is lost.
         """
         if self.is_blank():
+            self.measured = None  # a cleared row is no visit: a new one typed here has none
             return None
         numbers = numbers or {}
         typed = {name: edit.text() for name, edit in self.edits.items()

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from awsapp.records.measured_data import MAX_POINTS, check_measured
+from awsapp.records.measured_data import COORD_LIMIT_CM, MAX_POINTS, check_measured
 
 from .placement import MeasuredReach
 
@@ -27,9 +27,12 @@ def file_sha256(path) -> str:
 
 def record_of(path, measured: MeasuredReach, wrist=None, shoulder=None,
               shoulder_offset=None) -> dict:
-    """The visit's record of a placed recording (at most MAX_POINTS points, evenly)."""
-    n = len(measured.points)
-    keep = np.unique(np.linspace(0, n - 1, min(n, MAX_POINTS)).round().astype(int))
+    """The visit's record of a placed recording (at most MAX_POINTS points, evenly). A
+    glitched frame (a marker's ghost metres away) is dropped, not kept to fail the record."""
+    sane = np.flatnonzero(np.all(np.abs(measured.points) <= COORD_LIMIT_CM, axis=1))
+    n = len(sane)
+    keep = sane[np.unique(np.linspace(0, n - 1, min(n, MAX_POINTS)).round().astype(int))] \
+        if n else sane
     record = {
         "file": Path(path).name, "sha256": file_sha256(path), "format": measured.source,
         "wrist": list(wrist or []), "shoulder": shoulder,

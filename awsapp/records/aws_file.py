@@ -341,8 +341,15 @@ def _show(value) -> str:
 # ---------------------------------------------------------------- files
 
 
+_NUMBERS = re.compile(r"\[\s*(-?[0-9.eE+-]+(?:,\s*-?[0-9.eE+-]+)*)\s*\]")
+"""A list of numbers only (a measured point): written on one line."""
+
+
 def dumps(patient: Patient) -> str:
-    return json.dumps(to_document(patient), ensure_ascii=False, indent=2) + "\n"
+    """The document, indented, with each list of numbers on one line: a visit's 5000
+    measured points take about 170 kB instead of 580 (and the reader's limit is 5 MB)."""
+    text = json.dumps(to_document(patient), ensure_ascii=False, indent=2)
+    return _NUMBERS.sub(lambda m: "[" + re.sub(r",\s+", ", ", m.group(1)) + "]", text) + "\n"
 
 
 def loads(text: str) -> Patient:
@@ -385,8 +392,14 @@ def _no_constant(name):
 
 
 def save_patient(patient: Patient, path) -> None:
-    """Write the patient to `path` atomically, readable by the user only (0600)."""
-    write_private_atomic(Path(path), dumps(patient).encode("utf-8"))
+    """Write the patient to `path` atomically, readable by the user only (0600). A file the
+    reader would refuse as too large is not written (PatientDataError)."""
+    data = dumps(patient).encode("utf-8")
+    if len(data) > MAX_FILE_BYTES:
+        raise PatientDataError(f"the file would take {len(data) / 2 ** 20:.1f} MB, more than "
+                               f"the {MAX_FILE_BYTES // 2 ** 20} MB a patient file may be "
+                               "(measured reach of many visits); nothing was written")
+    write_private_atomic(Path(path), data)
 
 
 def load_patient(path) -> Patient:

@@ -14,8 +14,9 @@ import math
 import re
 
 MAX_POINTS = 5000
-"""Points kept per visit: about 120 kB of a .aws file; the agreement figures of 5000 evenly
-thinned frames differ from those of the whole recording by well under a percent."""
+"""Points kept per visit: about 170 kB of a .aws file (each point on one line); the
+agreement figures of 5000 evenly thinned frames differ from those of the whole recording by
+well under a percent."""
 FORMATS = ("c3d", "trc", "csv")
 PLANES = ("frontal", "sagittal", "horizontal")
 MAX_NAME = 200

@@ -421,9 +421,16 @@ def _base(rec: _Record | None, theirs: Patient) -> dict | None:
 
 
 def _stripped(text: str) -> dict:
+    """A stored content without its uuid, read back through the current format, so that a
+    base stored by an earlier version (before a field such as a visit's "measured" was
+    added) equals the same content now instead of looking changed on both sides."""
     data = json.loads(text)
-    del data["uuid"]
-    return data
+    try:
+        return _content(_patient({k: v for k, v in data.items() if k != "uuid"},
+                                 data.get("uuid") or "00000000-0000-4000-8000-000000000000"))
+    except aws_file.PatientDataError:
+        del data["uuid"]
+        return data
 
 
 def _write_record(conn, uuid: str, key: str, rec: _Record) -> None:
