@@ -307,7 +307,7 @@ with Database() as db:
     out = {"patients": {}, "volumes": {}}
     for summary in db.list_patients():
         patient = db.load_patient(summary.id)
-        out["patients"][patient.uuid] = aws_file.to_document(patient)["patient"]
+        out["patients"][patient.uuid] = aws_file.to_document(patient)
         out["volumes"][patient.uuid] = volumes = []
         for visit in patient.visits:
             try:
@@ -407,7 +407,13 @@ def _upgrade_keeps_every_patient(tmp_path: Path, unpacked: Path) -> None:
         assert proc.returncode == 0, proc.stderr
         patient = aws_file.load_patient(out)
         after[patient.uuid] = aws_file.to_document(patient)["patient"]
-    assert after == before["patients"]
+    # every field the old version wrote reads back the same (fields added since, such as a
+    # visit's "measured", take their defaults: the old document read by the new program)
+    assert after == {uuid: aws_file.to_document(aws_file.from_document(doc))["patient"]
+                     for uuid, doc in before["patients"].items()}
+    assert {u: doc["patient"]["visits"] for u, doc in before["patients"].items()} == {
+        u: [{k: v for k, v in visit.items() if k != "measured"} for visit in p["visits"]]
+        for u, p in after.items()}
     assert json.loads((data / "preferences.json").read_text())["language"] == "sl"
     volumes = subprocess.run([sys.executable, "-c", _NEW_VERSION_VOLUMES],
                              env=dict(env, PYTHONPATH=str(ROOT)), capture_output=True,
