@@ -151,7 +151,8 @@ def test_gui_thread_is_never_away_100_ms_from_the_first_keystroke_to_the_last_re
         assert len(drawn) == 1  # once, with the new visit: not per key, not before its result
         assert any(label.startswith("V4") for label in window.view.drawn_labels)
         print(f"event-loop gaps while typing a row until all was shown: median "
-              f"{meter.median():.0f} ms, worst {meter.worst()} ms, {len(meter.gaps)} ticks")
+              f"{meter.median():.0f} ms, worst {meter.worst()} ms, {len(meter.gaps)} ticks; late: "
+              f"{'; '.join(meter.causes(5))}")
         assert len(meter.gaps) > 100
         assert meter.worst() < 100, \
             f"the event loop stalled for {meter.worst()} ms: {'; '.join(meter.causes())}"

@@ -74,9 +74,10 @@ class Scene:
     peels: int = 10
     """Depth-peeling passes: nested translucent shells drawn in their true order. 0: VTK's
     weighted blended order-independent translucency instead, one pass and an approximate
-    order: the window's view, where a render holds the GUI thread (with Mesa's software
-    renderer a 10-peel render of the demo took 290 ms, a blended one 43 ms; the pictures
-    differ by 1 % RMS, README "Typing without hitches")."""
+    order, with the envelopes' back faces culled (each shell drawn once, its near side): the
+    window's view, where a render holds the GUI thread (with Mesa's software renderer a
+    10-peel render of the demo took 290 ms, a blended one 43 ms on a loaded machine; unloaded
+    32 ms, 22 ms culled; README "Typing without hitches")."""
 
     def first_result(self):
         return next((lay.result for lay in self.layers if lay.result is not None), None)
@@ -202,7 +203,7 @@ def _populate(plotter, scene: Scene, built: Built) -> None:
         if mesh.n_points:
             _add_surface(plotter, mesh, not scene.show_cubes, color=colour,
                          opacity=lay.opacity, specular=0.3, show_edges=False,
-                         name=f"layer-{i}")
+                         name=f"layer-{i}", culling="back" if scene.peels == 0 else None)
         if pts is not None and len(pts):
             plotter.add_points(np.asarray(pts, dtype=np.float32), color=colour, point_size=2,
                                name=f"points-{i}")
