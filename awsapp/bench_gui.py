@@ -14,11 +14,12 @@ from __future__ import annotations
 
 import json
 import os
-import sys
 import tempfile
 import time
 import uuid
 from pathlib import Path
+
+from awsapp import paths
 
 NEW_VISIT = {"flexion": "131", "retroflexion": "41", "abduction": "97", "adduction": "11",
              "external_rotation": "43", "internal_rotation": "52"}
@@ -27,10 +28,9 @@ SETTLE_S = 600
 
 
 def has_display() -> bool:
-    """Qt's xcb platform aborts the process without a display: ask before starting it."""
-    if sys.platform != "linux" or os.environ.get("QT_QPA_PLATFORM"):
-        return True
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    """Qt's xcb platform aborts the process without a display: ask before starting it (a
+    platform chosen in QT_QPA_PLATFORM needs none)."""
+    return bool(os.environ.get("QT_QPA_PLATFORM")) or paths.has_display()
 
 
 def _wait(app, done, seconds: float = SETTLE_S) -> None:

@@ -35,3 +35,11 @@ def data_dir() -> Path:
         path = Path(platformdirs.user_data_dir("aws", "aws"))
     path.mkdir(parents=True, exist_ok=True, mode=0o700)
     return path
+
+
+def has_display() -> bool:
+    """Whether a window can open here: off Linux always; on Linux only with an X or Wayland
+    display (an IT person's ssh session, a server, CI without xvfb-run have none)."""
+    if not sys.platform.startswith("linux"):
+        return True
+    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))

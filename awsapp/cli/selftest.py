@@ -19,6 +19,8 @@ import traceback
 from contextlib import contextmanager
 from pathlib import Path
 
+from awsapp import paths
+
 PUBLISHED_TOLERANCE = 0.35
 """Each volume must lie within 35 % of the 2004 paper's Table 2 (the engine's converged
 figures differ from it by up to 22 %, see the README); a broken build gives 0, NaN or
@@ -179,8 +181,7 @@ def _render(results: dict, path: Path) -> Path:
 
     from awsapp.envelope.scene import Layer, Scene, render_png
 
-    if (sys.platform.startswith("linux") and not os.environ.get("DISPLAY")
-            and not os.environ.get("WAYLAND_DISPLAY")):
+    if not paths.has_display():
         # no screen (a server, an IT person's ssh session): VTK's default X window would
         # only warn and fall back, so ask for its headless EGL window straight away
         os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")

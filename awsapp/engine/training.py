@@ -154,14 +154,15 @@ def _run_all(arms: list[ArmInputs], settings: Settings, compute_fn, workers: int
         return results
     with ThreadPoolExecutor(workers, thread_name_prefix="aws-training") as pool:
         futures = [pool.submit(one, i) for i in range(len(arms))]
+        index = {fut: i for i, fut in enumerate(futures)}
         try:
             pending = set(futures)
             while pending:
                 done, pending = wait(pending, timeout=WAIT_S, return_when=FIRST_EXCEPTION)
-                for fut in sorted(done, key=futures.index):
-                    result = fut.result()  # re-raise the first failure or Cancelled
+                for i in sorted(index[fut] for fut in done):
+                    result = futures[i].result()  # re-raise the first failure or Cancelled
                     if each:
-                        each(futures.index(fut), result)
+                        each(i, result)
                 if is_cancelled():
                     raise Cancelled()
                 report()

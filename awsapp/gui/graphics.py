@@ -53,9 +53,10 @@ POSE_TEXT = {"arm down": QT_TRANSLATE_NOOP("GraphicsControls", "arm down"),
 VIEW_ZOOM = 1.3
 """The interactive view starts closer than a fit of the bounding box (see set_view)."""
 VIEW_PEELS = 0
-"""The window's envelopes use blended order-independent translucency (Scene.peels = 0): one
-pass instead of depth peeling's ten, which held the GUI thread for a frame's worth of time
-several times over with a software renderer. Reports and PNGs keep exact depth peeling."""
+"""The window's envelopes use blended order-independent translucency with their back faces
+culled (Scene.peels = 0): one pass instead of depth peeling's ten, which held the GUI thread
+for a frame's worth of time several times over with a software renderer. Reports and PNGs
+keep exact depth peeling."""
 
 
 class GraphicsControls(QWidget):
