@@ -15,6 +15,7 @@ import shutil
 import socket
 import subprocess
 import tempfile
+import time
 from pathlib import Path
 from urllib.parse import quote
 
@@ -107,8 +108,15 @@ class Cluster:
 
 
 def _ensure_os_user() -> None:
-    try:
-        pwd.getpwnam(OS_USER)
-    except KeyError:
-        subprocess.run(["useradd", "--system", "--no-create-home", "--shell", "/bin/false",
-                        OS_USER], check=True, capture_output=True)
+    """The unprivileged user that runs the test clusters; a second test process (pytest -n)
+    may be making it at the same moment, so a failed useradd is fine once the user exists."""
+    for _attempt in range(5):
+        try:
+            pwd.getpwnam(OS_USER)
+            return
+        except KeyError:
+            made = subprocess.run(["useradd", "--system", "--no-create-home", "--shell",
+                                   "/bin/false", OS_USER], capture_output=True, text=True)
+            if made.returncode != 0:
+                time.sleep(1.0)  # the other process holds /etc/passwd's lock
+    pwd.getpwnam(OS_USER)  # still missing: KeyError names the user

@@ -5,11 +5,14 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
+import shutil
+from pathlib import Path
 
 import numpy as np
 from numba.core.registry import CPUDispatcher
 
 import awsapp.engine as engine
+from awsapp import kernel_cache
 from awsapp.engine.forward import pose
 from awsapp.engine.kernels import KERNELS, prepare
 from awsapp.engine.rsa import relative_surface_area
@@ -50,3 +53,28 @@ def test_after_prepare_no_model_compiles_anything_more():
                    .values())
     assert pose(parameter_vector(inputs, Settings()), np.full(6, 0.5), np.zeros(9)) == 0
     assert _signatures() == before
+
+
+def test_a_change_of_any_kernel_source_is_a_new_cache_folder(tmp_path, monkeypatch):
+    """numba checks a cached kernel only against its own file; sweep's machine code holds
+    limits' and collision's too, so the folder is keyed on all of them (kernel_cache)."""
+    copy = tmp_path / "awsapp"
+    for folder in kernel_cache.KERNEL_SOURCES:
+        shutil.copytree(kernel_cache.PACKAGE / folder, copy / folder,
+                        ignore=shutil.ignore_patterns("__pycache__"))
+    here = kernel_cache.sources_hash()
+    monkeypatch.setattr(kernel_cache, "PACKAGE", copy)
+    assert kernel_cache.sources_hash() == here
+    old = copy / "__pycache__" / "numba-0123456789abcdef"
+    old.mkdir(parents=True)
+    assert kernel_cache.cache_folder() == copy / "__pycache__" / f"numba-{here}"
+    assert not old.exists()  # a tree keeps only the folder of its present sources
+    limits = copy / "engine" / "limits.py"
+    limits.write_text(limits.read_text() + "\n# a callee of sweep changed\n")
+    assert kernel_cache.sources_hash() != here
+
+
+def test_every_kernel_is_cached_in_the_folder_of_its_sources():
+    folder = kernel_cache.cache_folder()
+    for kernel, _signature, _weight in KERNELS:
+        assert Path(kernel._cache._cache_path).is_relative_to(folder), kernel
