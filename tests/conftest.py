@@ -5,7 +5,31 @@ import os
 os.environ.setdefault("QT_API", "pyside6")
 os.environ.setdefault("PYVISTA_OFF_SCREEN", "true")
 
+import atexit  # noqa: E402
+import shutil  # noqa: E402
+import subprocess  # noqa: E402
+
 import pytest  # noqa: E402
+
+
+def pytest_configure(config):
+    """Under `pytest -n` each worker process gets an X server of its own. On one shared
+    display the windows of two workers take the keyboard focus from each other, and a test
+    that checks where the focus went would fail whenever the other worker's window was
+    activated in between."""
+    if os.environ.get("PYTEST_XDIST_WORKER") and shutil.which("Xvfb"):
+        read, write = os.pipe()
+        server = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0",
+                                   "1280x1024x24", "-nolisten", "tcp"], pass_fds=(write,),
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        os.close(write)
+        with os.fdopen(read) as chosen:  # Xvfb writes the display number it took
+            number = chosen.readline().strip()
+        if not number.isdigit():
+            server.kill()
+            raise RuntimeError("Xvfb did not start for this test worker")
+        os.environ["DISPLAY"] = f":{number}"
+        atexit.register(server.terminate)
 
 
 @pytest.fixture(autouse=True)
