@@ -72,16 +72,21 @@ def test_comparison_gives_the_deficit_as_a_shape(qtbot, demo_window):
 
 
 def test_raw_cubes_and_points_are_drawn_on_request(qtbot, demo_window):
+    """Each request ends drawn: a scene already being built when the box is ticked may be
+    drawn first (its `drawn` signal is not this request's), so the test waits for what was
+    asked for to be on screen, not for the next signal."""
     w = demo_window
     qtbot.waitUntil(lambda: bool(w.view.drawn_labels), timeout=WAIT_MS)
-    with qtbot.waitSignal(w.view.drawn, timeout=WAIT_MS):
-        w.controls.raw.setChecked(True)
+    w.controls.raw.setChecked(True)
     cubes = w.results.outcome("V1").cubes
-    assert w.view.plotter.actors["layer-0"].mapper.dataset.n_cells == cubes.n_cells
-    with qtbot.waitSignal(w.view.drawn, timeout=WAIT_MS):
-        w.controls.points.setChecked(True)
-    assert "points-0" in w.view.plotter.actors
-    with qtbot.waitSignal(w.view.drawn, timeout=WAIT_MS):
-        w.controls.shoulder.setChecked(True)
-    assert "shoulder-complex" in w.view.plotter.actors
+
+    def raw_drawn():
+        layer = w.view.plotter.actors.get("layer-0")
+        return layer is not None and layer.mapper.dataset.n_cells == cubes.n_cells
+
+    qtbot.waitUntil(raw_drawn, timeout=WAIT_MS)
+    w.controls.points.setChecked(True)
+    qtbot.waitUntil(lambda: "points-0" in w.view.plotter.actors, timeout=WAIT_MS)
+    w.controls.shoulder.setChecked(True)
+    qtbot.waitUntil(lambda: "shoulder-complex" in w.view.plotter.actors, timeout=WAIT_MS)
     assert w.controls.pose.isEnabled()

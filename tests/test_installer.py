@@ -301,7 +301,6 @@ def _commit_before_the_last_schema_change() -> tuple[str, int]:
 _OLD_VERSION_SCRIPT = r"""
 import json, sys
 from awsapp import preferences
-from awsapp.engine.workspace import compute
 from awsapp.records import aws_file
 from awsapp.records.database import Database
 from awsapp.records.demo import demo_patient
@@ -311,35 +310,36 @@ preferences.put("language", "sl")
 with Database() as db:
     for patient in (demo_patient(), tricky_patient()):
         db.save_patient(patient)
-    out = {"patients": {}, "volumes": {}}
+    out = {"patients": {}}
     for summary in db.list_patients():
         patient = db.load_patient(summary.id)
         out["patients"][patient.uuid] = aws_file.to_document(patient)
-        out["volumes"][patient.uuid] = volumes = []
-        for visit in patient.visits:
-            try:
-                volumes.append(compute(patient.visit_inputs(visit), cache=None).volume_dm3)
-            except Exception as exc:
-                volumes.append(type(exc).__name__)
 json.dump(out, sys.stdout)
 """
 
+# the current engine's volumes of every visit, once from the upgraded database and once from
+# the documents the old version wrote (stdin): the upgrade hands the engine the same inputs
 _NEW_VERSION_VOLUMES = r"""
 import json, sys
 from awsapp.engine.workspace import compute
+from awsapp.records import aws_file
 from awsapp.records.database import Database
 
-out = {}
+def volumes(patient):
+    found = []
+    for visit in patient.visits:
+        try:
+            found.append(compute(patient.visit_inputs(visit), cache=None).volume_dm3)
+        except Exception as exc:
+            found.append(type(exc).__name__)
+    return found
+
 with Database() as db:
-    for summary in db.list_patients():
-        patient = db.load_patient(summary.id)
-        out[patient.uuid] = volumes = []
-        for visit in patient.visits:
-            try:
-                volumes.append(compute(patient.visit_inputs(visit), cache=None).volume_dm3)
-            except Exception as exc:
-                volumes.append(type(exc).__name__)
-json.dump(out, sys.stdout)
+    upgraded = {patient.uuid: volumes(patient)
+                for patient in map(db.load_patient, (s.id for s in db.list_patients()))}
+written = {uuid: volumes(aws_file.from_document(doc))
+           for uuid, doc in json.load(sys.stdin).items()}
+json.dump({"upgraded": upgraded, "written": written}, sys.stdout)
 """
 
 
@@ -347,10 +347,11 @@ def _upgrade_keeps_every_patient(tmp_path: Path, unpacked: Path) -> None:
     """The clinic's upgrade, as close as one build allows: the "old installation" is the
     source of the commit before the last schema change (git archive) behind a bundle-shaped
     folder installed with install.sh; it saves two patients and a preference and notes
-    their documents and volumes. The current bundle is then installed over it, and its own
-    `awsapp` upgrades the database, lists every patient and exports each: the documents are
-    the old ones, the preference and the backups are there, and the volumes the current
-    engine computes from the upgraded database are the old engine's.
+    their documents. The current bundle is then installed over it, and its own `awsapp`
+    upgrades the database, lists every patient and exports each: the documents are the old
+    ones, the preference and the backups are there, and the current engine computes the
+    same volumes from the upgraded database as from the documents the old version wrote (an
+    engine may change between versions; the inputs it is handed may not).
 
     What this does not prove: that an old *bundle* (its frozen libraries) wrote the file,
     since no earlier release is tagged yet; tag this one and the next release can install
@@ -425,7 +426,10 @@ def _upgrade_keeps_every_patient(tmp_path: Path, unpacked: Path) -> None:
                           for u, p in after.items()}
     assert json.loads((data / "preferences.json").read_text())["language"] == "sl"
     volumes = subprocess.run([sys.executable, "-c", _NEW_VERSION_VOLUMES],
+                             input=json.dumps(before["patients"]),
                              env=dict(env, PYTHONPATH=str(ROOT)), capture_output=True,
                              text=True, timeout=600)
     assert volumes.returncode == 0, volumes.stderr[-3000:]
-    assert json.loads(volumes.stdout) == before["volumes"]
+    found = json.loads(volumes.stdout)
+    assert found["upgraded"] == found["written"]
+    assert sum(isinstance(v, float) for vs in found["upgraded"].values() for v in vs) >= 4
