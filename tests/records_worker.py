@@ -16,8 +16,9 @@ import os
 import sys
 import time
 
-from awsapp.records.database import Database, StaleRevisionError
+from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
+from awsapp.records.store import StaleRevisionError
 
 
 def consistent_patient(tag: str, i: int) -> Patient:

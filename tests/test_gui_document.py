@@ -16,8 +16,8 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from awsapp.gui import questions
 from awsapp.records import aws_file
-from awsapp.records.database import DatabaseError
 from awsapp.records.patient import Patient, Visit
+from awsapp.records.store import DatabaseError
 from tests.gui_support import close_window, focus, make_window
 
 ROW = dict(flexion=100.0, retroflexion=40.0, abduction=90.0, adduction=10.0,

@@ -14,9 +14,10 @@ from PySide6.QtWidgets import QMessageBox
 
 from awsapp.gui import questions, report_job
 from awsapp.records import aws_file
-from awsapp.records.database import Database, DatabaseError
+from awsapp.records.database import Database
 from awsapp.records.demo import demo_patient
 from awsapp.records.patient import Patient, Visit
+from awsapp.records.store import DatabaseError
 from tests.gui_support import close_window, focus, make_window
 
 

@@ -13,9 +13,10 @@ import pytest
 
 from awsapp.records import aws_file, schema
 from awsapp.records.aws_file import PatientDataError, PatientFileError
-from awsapp.records.database import Change, Database, DatabaseError
+from awsapp.records.database import Database
 from awsapp.records.demo import demo_patient
 from awsapp.records.patient import Patient, Visit
+from awsapp.records.store import Change, DatabaseError
 from tests.records_samples import tricky_patient
 
 

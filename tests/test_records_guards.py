@@ -21,8 +21,9 @@ from awsapp.cli import main
 from awsapp.cohort import series
 from awsapp.records import aws_file
 from awsapp.records.conflict_fields import field_lines
-from awsapp.records.database import ConflictCopyError, Database, PatientInTrashError
+from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
+from awsapp.records.store import ConflictCopyError, PatientInTrashError
 from awsapp.records.sync import conflicts, resolve_conflict, sync
 from tests.records_samples import MEASURED, tricky_patient
 

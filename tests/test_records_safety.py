@@ -15,13 +15,9 @@ import time
 import pytest
 
 from awsapp.records import aws_file, database
-from awsapp.records.database import (
-    BACKUPS_KEPT,
-    Database,
-    DatabaseError,
-    UnknownPatientError,
-)
+from awsapp.records.database import BACKUPS_KEPT, Database
 from awsapp.records.demo import demo_patient
+from awsapp.records.store import DatabaseError, UnknownPatientError
 from tests.records_samples import tricky_patient
 
 

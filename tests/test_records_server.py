@@ -12,9 +12,9 @@ import pytest
 from awsapp.cli import main
 from awsapp.records import server, server_schema
 from awsapp.records.aws_file import load_patient
-from awsapp.records.database import Change, DatabaseError
 from awsapp.records.demo import demo_patient
 from awsapp.records.server import ServerDatabase, conninfo
+from awsapp.records.store import Change, DatabaseError
 from tests.pg_cluster import PASSWORD
 from tests.records_samples import tricky_patient
 
@@ -368,7 +368,7 @@ def test_concurrent_saves_on_the_server_one_wins_and_no_uuid_is_stored_twice(pg_
     eight syncs bringing the same new patient (keep_uuid) exactly one stores it."""
     import threading
 
-    from awsapp.records.database import StaleRevisionError
+    from awsapp.records.store import StaleRevisionError
 
     with ServerDatabase(pg_url) as db:
         pid = db.save_patient(demo_patient())

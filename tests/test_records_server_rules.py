@@ -14,9 +14,10 @@ import pytest
 
 from awsapp.cli import main
 from awsapp.records import aws_file, limits, server_schema
-from awsapp.records.database import Database, DatabaseError
+from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
 from awsapp.records.server import ServerDatabase
+from awsapp.records.store import DatabaseError
 from awsapp.records.sync import server_key, skipped, sync
 from tests.records_samples import tricky_patient
 

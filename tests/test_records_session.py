@@ -7,9 +7,10 @@ from __future__ import annotations
 import datetime as dt
 
 from awsapp.records import aws_file
-from awsapp.records.database import Database, DatabaseError
+from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
 from awsapp.records.session import PatientSession, SaveStatus
+from awsapp.records.store import DatabaseError
 
 
 def _patient(name="Ana Novak", flexion=100.0) -> Patient:

@@ -10,18 +10,18 @@ import datetime as dt
 import pytest
 
 from awsapp.records import aws_file
-from awsapp.records.database import (
+from awsapp.records.database import Database
+from awsapp.records.demo import demo_patient
+from awsapp.records.patient import Patient, Visit
+from awsapp.records.storage import open_storage
+from awsapp.records.store import (
     Change,
-    Database,
     DatabaseError,
     FileMatch,
     PatientDeletedError,
     StaleRevisionError,
     UnknownPatientError,
 )
-from awsapp.records.demo import demo_patient
-from awsapp.records.patient import Patient, Visit
-from awsapp.records.storage import open_storage
 from tests.records_samples import tricky_patient, typed_patient
 
 

@@ -20,15 +20,10 @@ import pytest
 
 from awsapp.cli import main
 from awsapp.records import aws_file, schema
-from awsapp.records.database import (
-    Change,
-    Database,
-    DatabaseError,
-    PatientDeletedError,
-    StaleRevisionError,
-)
+from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
 from awsapp.records.storage import open_storage
+from awsapp.records.store import Change, DatabaseError, PatientDeletedError, StaleRevisionError
 from awsapp.records.sync import (
     NoConflictError,
     conflicts,

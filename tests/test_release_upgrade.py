@@ -13,8 +13,9 @@ from pathlib import Path
 from awsapp import paths
 from awsapp.cli import main
 from awsapp.records import schema
-from awsapp.records.database import Database, DatabaseError
+from awsapp.records.database import Database
 from awsapp.records.demo import demo_patient
+from awsapp.records.store import DatabaseError
 
 ROOT = Path(__file__).resolve().parent.parent
 INSTALL = ROOT / "installer" / "linux" / "install.sh"

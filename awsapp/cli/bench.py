@@ -43,8 +43,8 @@ def run(args) -> int:
 
         return run_benchmark(as_json=args.json, only_batch=args.batch, only_cold=args.cold)
     from awsapp.bench_server import print_report, run_server_bench
-    from awsapp.records.database import DatabaseError
     from awsapp.records.storage import is_server_target
+    from awsapp.records.store import DatabaseError
 
     if not is_server_target(args.server):
         raise UsageError(f"{args.server!r} is not a server address (postgresql://... or "

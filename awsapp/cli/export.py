@@ -19,7 +19,7 @@ def add_parser(sub) -> None:
 
 def run(args) -> int:
     from awsapp.records.csv_export import export_csv
-    from awsapp.records.database import UnknownPatientError
+    from awsapp.records.store import UnknownPatientError
 
     number = patient_id(args.id)
     with database(args) as db:

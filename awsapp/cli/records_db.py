@@ -19,8 +19,8 @@ def add_db_option(parser) -> None:
 def open_db(args):
     """The database or server of --db; one that cannot be opened or reached (a bad address,
     no server, a refused password) is the user's to fix: status 2."""
-    from awsapp.records.database import DatabaseError
     from awsapp.records.storage import open_storage
+    from awsapp.records.store import DatabaseError
 
     try:
         return open_storage(args.db)
@@ -34,7 +34,7 @@ def database(args):
     full, read-only, held by another program, a server role that may only read) ends the
     command with its sentence (status 1), and a failed daily backup is said on stderr,
     since the command itself succeeded."""
-    from awsapp.records.database import DatabaseError
+    from awsapp.records.store import DatabaseError
 
     db = open_db(args)
     try:

@@ -25,8 +25,8 @@ def run(args) -> int:
     import psycopg
 
     from awsapp.records import server, server_schema
-    from awsapp.records.database import DatabaseError
     from awsapp.records.storage import is_server_target
+    from awsapp.records.store import DatabaseError
 
     if not is_server_target(args.server):
         raise UsageError(f"--server must be a postgresql:// URL or service=NAME, not "

@@ -30,7 +30,7 @@ def add_parser(sub) -> None:
 def _open_server(target: str):
     """The server's storage (awsapp.records.sync.open_server); UsageError (exit 2, one
     line) if it cannot be opened."""
-    from awsapp.records.database import DatabaseError
+    from awsapp.records.store import DatabaseError
     from awsapp.records.sync import open_server
 
     try:

@@ -26,7 +26,7 @@ def add_parser(sub) -> None:
 
 
 def _move(args, to_trash: bool) -> int:
-    from awsapp.records.database import UnknownPatientError
+    from awsapp.records.store import UnknownPatientError
 
     number = patient_id(args.id)
     with database(args) as db:

@@ -9,8 +9,8 @@ import sys
 def start_patient(db):
     """The patient to open: the demo patient the first time (no stored patient yet),
     afterwards the most recently seen one."""
-    from awsapp.records.database import DatabaseError
     from awsapp.records.demo import demo_patient
+    from awsapp.records.store import DatabaseError
 
     if db is not None:
         try:

@@ -35,7 +35,7 @@ from PySide6.QtWidgets import (
 
 from awsapp.cohort import series
 from awsapp.cohort.series import Measurement
-from awsapp.records.database import DatabaseError
+from awsapp.records.store import DatabaseError
 
 from . import i18n
 from .cohort_model import CohortModel, filter_order

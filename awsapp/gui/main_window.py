@@ -36,10 +36,11 @@ from PySide6.QtWidgets import (
 )
 
 from awsapp.engine.settings import PRECISE_SETTINGS, Settings
-from awsapp.records.database import Database, DatabaseError
+from awsapp.records.database import Database
 from awsapp.records.document import PATIENT
 from awsapp.records.patient import Patient
 from awsapp.records.session import PatientSession
+from awsapp.records.store import DatabaseError
 
 from .comparison import ComparisonBox
 from .fields import EnterMovesOn

@@ -12,9 +12,9 @@ from pathlib import Path
 from PySide6.QtWidgets import QMessageBox
 
 from awsapp.records.aws_file import PatientDataError
-from awsapp.records.database import DatabaseError
 from awsapp.records.demo import demo_patient
 from awsapp.records.patient import NEW_PATIENT_MODEL, Patient
+from awsapp.records.store import DatabaseError
 
 from . import questions
 from .patients import PatientListDialog

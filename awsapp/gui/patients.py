@@ -20,7 +20,8 @@ from PySide6.QtWidgets import (
     QVBoxLayout,
 )
 
-from awsapp.records.database import Database, DatabaseError
+from awsapp.records.database import Database
+from awsapp.records.store import DatabaseError
 
 
 def aws_filter() -> str:

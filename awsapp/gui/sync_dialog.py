@@ -38,9 +38,10 @@ from PySide6.QtWidgets import (
 
 from awsapp import preferences
 from awsapp.records import aws_file
-from awsapp.records.database import Database, DatabaseError
+from awsapp.records.database import Database
 from awsapp.records.dates import show
 from awsapp.records.patient import SHEET_LABELS, Patient, Visit
+from awsapp.records.store import DatabaseError
 
 from .i18n import number
 from .tasks import Lane, Refused

@@ -18,7 +18,8 @@ from PySide6.QtWidgets import (
     QVBoxLayout,
 )
 
-from awsapp.records.database import Database, DatabaseError
+from awsapp.records.database import Database
+from awsapp.records.store import DatabaseError
 
 
 class DeletedPatientsDialog(QDialog):

@@ -14,8 +14,8 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from awsapp.records import aws_file
 from awsapp.records.aws_file import PatientDataError
-from awsapp.records.database import DatabaseError
 from awsapp.records.session import SaveResult, SaveStatus
+from awsapp.records.store import DatabaseError
 
 from . import questions
 from .patients import aws_filter

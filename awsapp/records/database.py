@@ -19,137 +19,42 @@ Why it is built this way:
 from __future__ import annotations
 
 import datetime as dt
-import errno
-import functools
-import json
 import os
 import sqlite3
 import tempfile
 import threading
-import unicodedata
 import uuid as _uuid
-from dataclasses import dataclass
 from pathlib import Path
 
-from . import aws_file, schema
-from .measured_data import check_measured
-from .patient import ROM_FIELDS, Patient, Visit, check_view_choice
+from . import schema
+from .patient import Patient
+from .sqlite_driver import Transaction, os_reason, sqlite_reason
+from .store import (
+    Change,
+    ConflictCopyError,
+    DatabaseError,
+    PatientDeletedError,
+    PatientStore,
+    PatientSummary,
+    StaleRevisionError,
+    UnknownPatientError,
+    fold,
+    reported_as,
+)
+from .stored_rows import (
+    PATIENT_COLUMNS,
+    ROW_COLUMNS,
+    checked_as_file,
+    patient_from_rows,
+    patient_values,
+    row_values,
+    stored_date,
+    stored_timestamp,
+)
 
 DB_NAME = "aws.sqlite3"
 BUSY_TIMEOUT_MS = 10_000
 BACKUPS_KEPT = 14
-PATIENT_COLUMNS = ("uuid", "name", "birth_date", "register_number", "diagnosis", "side",
-                    "height_cm", "shoulder_girdle_cm", "upper_arm_cm", "forearm_cm", "notes",
-                    "reference", "model", "view_choice", "typed")
-ROW_COLUMNS = ("date", "mode", *ROM_FIELDS, "notes", "typed", "measured")
-
-
-class DatabaseError(Exception):
-    """The database cannot be used or refused a change (not a database, newer schema, disk
-    full, read-only, held by another program); the message is one sentence for the user.
-    reason: for an error sqlite or the disk gave, what went wrong in a few words ("the disk
-    is full"); None when the message says it all."""
-
-    reason: str | None = None
-
-
-class StaleRevisionError(DatabaseError):
-    """The patient was saved meanwhile by another window or program (a newer revision):
-    saving this one would overwrite that save, so it is refused and nothing is changed."""
-
-    def __init__(self, patient_id: int, expected: int, stored: int):
-        super().__init__(patient_id, expected, stored)
-        self.patient_id, self.expected, self.stored = patient_id, expected, stored
-
-    def __str__(self) -> str:
-        return ("this patient was changed meanwhile in another window or on another "
-                f"computer (revision {self.stored}, this form has {self.expected})")
-
-
-class PatientDeletedError(DatabaseError):
-    """The patient was moved to the trash meanwhile (by another window or program): the save
-    is refused and nothing is changed, so a deleted patient neither comes back by itself nor
-    is stored twice. The form keeps what was typed; restore_patient and a new save keep it."""
-
-    def __init__(self, patient_id: int):
-        super().__init__(patient_id)
-        self.patient_id = patient_id
-
-    def __str__(self) -> str:
-        return ("The patient could not be saved: it was moved to the trash meanwhile, in "
-                "another window or program. Restore it from the trash, then save again.")
-
-
-class ConflictCopyError(DatabaseError):
-    """A conflict copy (the server's version of a patient in conflict, kept beside the
-    laptop's by a sync) is read-only until the conflict is settled: an edit of it would be
-    lost with the settle, or decided blind."""
-
-    def __init__(self, patient_id: int):
-        super().__init__(patient_id)
-        self.patient_id = patient_id
-
-    def __str__(self) -> str:
-        return ("The patient could not be saved: this is the server's version of a patient "
-                "in conflict, read-only until the conflict is settled (Sync, Settle "
-                "conflicts); settling keeps what you choose of either version.")
-
-
-class PatientInTrashError(DatabaseError):
-    """A file of a patient who is in the trash here: importing it as new would store the
-    patient twice (one file = one patient), so it is refused with how to bring it back."""
-
-    def __init__(self, patient_id: int):
-        super().__init__(patient_id)
-        self.patient_id = patient_id
-
-    def __str__(self) -> str:
-        return (f"This file's patient is in the trash here (id {self.patient_id}): restore "
-                f"it from the trash (`awsapp restore {self.patient_id}`, or the window's "
-                "Trash), or import the file with `awsapp import FILE --restore` to bring it "
-                "back with the file's content.")
-
-
-class UnknownPatientError(LookupError):
-    """No patient with that id."""
-
-    def __str__(self) -> str:
-        return f"no patient with id {self.args[0]}"
-
-
-@dataclass(frozen=True)
-class PatientSummary:
-    """One line of the patient list."""
-
-    id: int
-    name: str
-    register_number: str
-    last_visit: dt.date | None
-    deleted_at: dt.datetime | None = None
-
-
-@dataclass(frozen=True)
-class FileMatch:
-    """What a patient from a .aws file is to this database, by its uuid (match_file).
-
-    kind: "new" (no patient has that uuid), "same" (one outside the trash has, with the
-    same content), "changed" (one has, with other content) or "trash" (the patient is in
-    the trash); patient_id and revision are that patient's, None for "new"."""
-
-    kind: str
-    patient_id: int | None
-    revision: int | None = None
-
-
-@dataclass(frozen=True)
-class Change:
-    """A patient changed after a given point (changes_since), for sync: its uuid, its
-    revision now, and whether it is in the trash. A purged patient gives no Change: it is
-    gone from this database, and the other side keeps its own copy in its trash."""
-
-    uuid: str
-    revision: int
-    deleted: bool
 
 
 def default_path() -> Path:
@@ -159,12 +64,6 @@ def default_path() -> Path:
     return data_dir() / DB_NAME
 
 
-def fold(text: str | None) -> str:
-    """Text for searching: case and diacritics ignored, so 'cebasek' finds 'Čebašek'."""
-    decomposed = unicodedata.normalize("NFKD", text or "")
-    return "".join(c for c in decomposed if not unicodedata.combining(c)).casefold()
-
-
 def _now() -> str:
     return dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%S.%fZ")
 
@@ -172,146 +71,6 @@ def _now() -> str:
 def _today() -> dt.date:
     """The day of the daily backup (one place, so a test can move the calendar)."""
     return dt.date.today()
-
-
-def sqlite_reason(exc: sqlite3.Error, busy_timeout_ms: int) -> str:
-    """What went wrong, in words a therapist can act on; sqlite's own text when there are
-    none (the error name when sqlite gives one, else its message)."""
-    name = getattr(exc, "sqlite_errorname", None) or ""
-    text = str(exc)
-    low = text.lower()
-    if name.startswith("SQLITE_FULL") or "disk is full" in low:
-        return "the disk is full"
-    if name.startswith("SQLITE_READONLY") or "readonly database" in low:
-        return "the database file is read-only"
-    if name.startswith("SQLITE_BUSY") or low.startswith("database is locked"):
-        return f"another program holds the database (tried for {busy_timeout_ms / 1000:g} s)"
-    if name.startswith("SQLITE_IOERR") or "disk i/o error" in low:
-        return "the disk could not be read or written (disk I/O error)"
-    if name in ("SQLITE_CORRUPT", "SQLITE_NOTADB") or "malformed" in low:
-        return f"the database file is damaged ({text})"
-    if name.startswith("SQLITE_CANTOPEN") or "unable to open" in low:
-        return f"the database file cannot be reached; is its disk still there? ({text})"
-    return f"the database reported an error ({text})"
-
-
-def reported_as(action: str):
-    """Turn the driver's errors of a method (of `self`, a Database or a ServerDatabase) into
-    one DatabaseError: "<action>: <reason>." The one place that does it for both backends,
-    so no sqlite3 or psycopg error reaches the window or the command line; what counts as
-    the driver's error, and its words, is the backend's `_driver_reason`. The outermost
-    method names the action: an import that fails in its save says "The file could not be
-    imported: ..."."""
-
-    def wrap(method):
-        @functools.wraps(method)
-        def run(self, *args, **kwargs):
-            try:
-                return method(self, *args, **kwargs)
-            except DatabaseError as exc:
-                if exc.reason is None:
-                    raise
-                raise _failure(action, exc.reason) from exc.__cause__
-            except Exception as exc:
-                reason = self._driver_reason(exc)
-                if reason is None:
-                    raise
-                raise _failure(action, reason) from exc
-
-        return run
-
-    return wrap
-
-
-def _os_reason(exc: OSError) -> str:
-    """A file error of the backups in words: the disk is full, or what the system said
-    about which file."""
-    if exc.errno == errno.ENOSPC:
-        return "the disk is full"
-    where = f" ({exc.filename})" if exc.filename else ""
-    return f"{(exc.strerror or str(exc)).lower()}{where}"
-
-
-def _failure(action: str, reason: str) -> DatabaseError:
-    error = DatabaseError(f"{action}: {reason}.")
-    error.reason = reason
-    return error
-
-
-class PatientStore:
-    """What both backends do the same way on top of their own queries: the lists, the
-    identity rules for files, closing. A backend provides _summaries, _id_of_uuid,
-    load_patient, save_patient, update_from, close and _driver_reason."""
-
-    @reported_as("The patient list could not be read")
-    def list_patients(self, search: str = "") -> list[PatientSummary]:
-        """Patients not in the trash whose name or register number contains `search`
-        (case and diacritics ignored), the most recently seen first."""
-        return self._summaries("p.deleted_at IS NULL", search)
-
-    @reported_as("The trash could not be read")
-    def list_deleted(self) -> list[PatientSummary]:
-        """The trash: deleted patients that can still be restored."""
-        return self._summaries("p.deleted_at IS NOT NULL", "")
-
-    @reported_as("The patient could not be looked up")
-    def id_of_uuid(self, uuid: str) -> int | None:
-        """The id of the patient with that uuid, also in the trash; None if there is none."""
-        return self._id_of_uuid(uuid, trash=True)
-
-    @reported_as("The file could not be compared with the database")
-    def match_file(self, patient: Patient) -> FileMatch:
-        """What a patient read from a file is here, by its uuid (see FileMatch): the one
-        rule the command line's import and the window's Open share. A file of a deleted
-        patient is "trash": one file is one patient, also in the trash."""
-        existing = self._id_of_uuid(patient.uuid)
-        if existing is None:
-            deleted = self._id_of_uuid(patient.uuid, trash=True)
-            if deleted is not None:
-                return FileMatch("trash", deleted, self.load_patient(deleted).revision)
-            return FileMatch("new", None)
-        stored = self.load_patient(existing)
-        same = aws_file.patient_dict(stored) == aws_file.patient_dict(patient)
-        return FileMatch("same" if same else "changed", existing, stored.revision)
-
-    @reported_as("The file could not be imported")
-    def import_file(self, path, on_change: str = "copy", restore: bool = False) -> int:
-        """Store the patient of a .aws file and return its id; raises PatientFileError
-        (and changes nothing) for a bad file.
-
-        An unchanged file already here returns that patient (match_file "same"). A file of a
-        patient here with other content ("changed", edited on another laptop) is, with
-        on_change="copy", stored as a copy under a new uuid, so nothing here is overwritten;
-        with on_change="update" it overwrites that patient (update_from: same id, revision
-        raised; StaleRevisionError if it is saved meanwhile). A file of a patient in the
-        trash raises PatientInTrashError, or, with restore=True, brings the patient back
-        from the trash holding the file's content (same id and uuid).
-        """
-        if on_change not in ("copy", "update"):
-            raise ValueError(f"on_change must be 'copy' or 'update', not {on_change!r}")
-        patient = aws_file.load_patient(path)
-        match = self.match_file(patient)
-        if match.kind == "trash":
-            if not restore:
-                raise PatientInTrashError(match.patient_id)
-            self.restore_patient(match.patient_id)
-            match = self.match_file(patient)
-            on_change = "update"
-        if match.kind == "same":
-            return match.patient_id
-        if match.kind == "changed" and on_change == "update":
-            return self.update_from(patient, match.patient_id, revision=match.revision)
-        patient.id = None
-        return self.save_patient(patient)
-
-    def export_file(self, patient_id: int, path) -> None:
-        aws_file.save_patient(self.load_patient(patient_id), path)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
 
 
 class Database(PatientStore):
@@ -398,7 +157,7 @@ class Database(PatientStore):
         return self._conn.execute("PRAGMA user_version").fetchone()[0]
 
     def _transaction(self, begin: str = "BEGIN IMMEDIATE"):
-        return _Transaction(self._conn, self._lock, begin)
+        return Transaction(self._conn, self._lock, begin)
 
     def transaction(self):
         """One transaction around several changes (`with db.transaction() as conn:`): the
@@ -569,7 +328,7 @@ class Database(PatientStore):
                   ORDER BY last DESC NULLS LAST, aws_fold(p.name), p.id"""
         with self._lock:
             rows = self._conn.execute(sql, params).fetchall()
-        return [PatientSummary(i, n, r, _date(last), _timestamp(deleted))
+        return [PatientSummary(i, n, r, stored_date(last), stored_timestamp(deleted))
                 for i, n, r, last, deleted in rows]
 
     @reported_as("The patient could not be moved to the trash")
@@ -702,68 +461,8 @@ class Database(PatientStore):
         if isinstance(exc, sqlite3.Error):
             return sqlite_reason(exc, self.busy_timeout_ms)
         if isinstance(exc, OSError):
-            return _os_reason(exc)
+            return os_reason(exc)
         return None
-
-
-class _Transaction:
-    """BEGIN IMMEDIATE ... COMMIT, or ROLLBACK on any error (the writer lock up front, so
-    two writers queue on the busy timeout instead of failing mid-transaction). A COMMIT
-    that fails (disk full, I/O error) is rolled back too: the connection never stays inside
-    a transaction that holds the write lock and hides the next saves.
-
-    Inside a transaction of the same thread (Database.transaction) it is a SAVEPOINT, so
-    the outer transaction commits or rolls back everything together."""
-
-    def __init__(self, conn: sqlite3.Connection, lock: threading.RLock, begin: str):
-        self.conn, self.lock, self.begin = conn, lock, begin
-        self.nested = False
-
-    def __enter__(self):
-        self.lock.acquire()
-        try:
-            self.nested = self.conn.in_transaction  # ours: the lock is held meanwhile
-            self.conn.execute("SAVEPOINT aws_nested" if self.nested else self.begin)
-        except BaseException:
-            self.lock.release()
-            raise
-        return self.conn
-
-    def __exit__(self, exc_type, exc, tb):
-        try:
-            if self.nested:
-                self._leave_savepoint(exc_type is not None)
-            elif exc_type is not None:
-                self._rollback(exc)
-            else:
-                try:
-                    self.conn.execute("COMMIT")
-                except BaseException as failed:
-                    self._rollback(failed)
-                    raise
-        finally:
-            self.lock.release()
-        return False
-
-    def _leave_savepoint(self, failed: bool) -> None:
-        """Keep the nested changes for the outer COMMIT, or undo only them on an error (if
-        sqlite has not rolled back the whole transaction by itself already)."""
-        if not self.conn.in_transaction:
-            return
-        if failed:
-            self.conn.execute("ROLLBACK TO aws_nested")
-        self.conn.execute("RELEASE aws_nested")
-
-    def _rollback(self, cause: BaseException) -> None:
-        """ROLLBACK if sqlite has not already rolled back by itself; a ROLLBACK that fails
-        too is noted on the error being raised, which stays the one reported."""
-        if not self.conn.in_transaction:
-            return
-        try:
-            self.conn.execute("ROLLBACK")
-        except sqlite3.Error as exc:
-            cause.add_note(f"ROLLBACK failed too: {exc}")
-
 
 def _create_private(path: Path, fresh: bool = False) -> None:
     """Create the file (and a missing folder) readable by the user only, before SQLite
@@ -780,104 +479,3 @@ def _create_private(path: Path, fresh: bool = False) -> None:
         raise DatabaseError(f"{path}: is a folder, not a database file") from None
     except OSError as exc:
         raise DatabaseError(f"{path}: cannot create the database ({exc.strerror})") from None
-
-
-def checked_as_file(patient: Patient) -> Patient:
-    """The patient as its .aws file would load back, or PatientDataError: the database holds
-    only what a file can."""
-    return aws_file.from_document({"format": aws_file.FORMAT, "version": aws_file.VERSION,
-                                   "patient": aws_file.patient_dict(patient)})
-
-
-def patient_values(p: Patient) -> dict:
-    seg = p.segments_cm
-    return {"uuid": p.uuid, "name": p.name, "birth_date": _iso(p.birth_date),
-            "register_number": p.register_number, "diagnosis": p.diagnosis, "side": p.side,
-            "height_cm": _float(p.height_cm), "shoulder_girdle_cm": seg.get("shoulder_girdle_cm"),
-            "upper_arm_cm": seg.get("upper_arm_cm"), "forearm_cm": seg.get("forearm_cm"),
-            "notes": p.notes, "reference": p.reference, "model": p.model,
-            "view_choice": None if p.view_choice is None else json.dumps(p.view_choice),
-            "typed": _typed_json(p.typed)}
-
-
-def _view_choice(text: str | None) -> dict | None:
-    """The stored view choice; a damaged one means 'the sheet leads', never a crash."""
-    try:
-        return check_view_choice(None if text is None else json.loads(text))
-    except ValueError:
-        return None
-
-
-def _typed_json(typed: dict[str, str]) -> str | None:
-    return json.dumps(typed, ensure_ascii=False, sort_keys=True) if typed else None
-
-
-def _typed(text: str | None) -> dict[str, str]:
-    """The typed texts as stored; a damaged entry is dropped rather than crash the form."""
-    try:
-        data = json.loads(text) if text else {}
-    except ValueError:
-        return {}
-    if not isinstance(data, dict):
-        return {}
-    return {k: v for k, v in data.items() if isinstance(k, str) and isinstance(v, str)}
-
-
-def row_values(v: Visit) -> tuple:
-    return (_iso(v.date), v.mode, *(_float(getattr(v, n)) for n in ROM_FIELDS), v.notes,
-            _typed_json(v.typed),
-            None if v.measured is None else json.dumps(v.measured, separators=(",", ":")))
-
-
-def _visit(row) -> Visit:
-    data = dict(zip(ROW_COLUMNS, row, strict=True))
-    data["date"] = _date(data["date"])
-    data["typed"] = _typed(data["typed"])
-    data["measured"] = _measured(data["measured"])
-    return Visit(**data)
-
-
-def _measured(text: str | None) -> dict | None:
-    """The stored measured reach; a damaged one reads as none rather than crash the form."""
-    try:
-        return check_measured(None if text is None else json.loads(text), "measured")
-    except ValueError:
-        return None
-
-
-def patient_from_rows(patient_id: int, row, visits, healthy) -> Patient:
-    """The Patient of a patients row (PATIENT_COLUMNS, then revision), its visit rows and
-    its healthy row (ROW_COLUMNS each): the same on the laptop and on the server (whose
-    dates arrive as dates, where SQLite keeps ISO text)."""
-    data = dict(zip((*PATIENT_COLUMNS, "revision"), row, strict=True))
-    segments = {k: data.pop(k) for k in aws_file.SEGMENT_KEYS}
-    return Patient(
-        name=data["name"], birth_date=_date(data["birth_date"]),
-        register_number=data["register_number"], diagnosis=data["diagnosis"],
-        side=data["side"], height_cm=data["height_cm"],
-        segments_cm={k: v for k, v in segments.items() if v is not None},
-        visits=[_visit(v) for v in visits],
-        healthy=None if healthy is None else _visit(healthy),
-        reference=data["reference"], model=data["model"],
-        view_choice=_view_choice(data["view_choice"]), notes=data["notes"],
-        typed=_typed(data["typed"]), uuid=data["uuid"], id=patient_id,
-        revision=data["revision"])
-
-
-def _float(value) -> float | None:
-    return None if value is None else float(value)
-
-
-def _iso(value: dt.date | None) -> str | None:
-    return None if value is None else value.isoformat()
-
-
-def _date(value: str | dt.date | None) -> dt.date | None:
-    """A stored date: ISO text in SQLite, a date from the server."""
-    if value is None or isinstance(value, dt.date):
-        return value
-    return dt.date.fromisoformat(value)
-
-
-def _timestamp(text: str | None) -> dt.datetime | None:
-    return None if text is None else dt.datetime.fromisoformat(text)

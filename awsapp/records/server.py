@@ -36,9 +36,8 @@ from psycopg import errors, sql
 from psycopg.conninfo import conninfo_to_dict, make_conninfo
 
 from . import server_schema
-from .database import (
-    PATIENT_COLUMNS,
-    ROW_COLUMNS,
+from .patient import Patient
+from .store import (
     Change,
     DatabaseError,
     PatientDeletedError,
@@ -46,14 +45,17 @@ from .database import (
     PatientSummary,
     StaleRevisionError,
     UnknownPatientError,
-    checked_as_file,
     fold,
+    reported_as,
+)
+from .stored_rows import (
+    PATIENT_COLUMNS,
+    ROW_COLUMNS,
+    checked_as_file,
     patient_from_rows,
     patient_values,
-    reported_as,
     row_values,
 )
-from .patient import Patient
 
 CONNECT_TIMEOUT_S = 5
 STATEMENT_TIMEOUT_MS = 60_000

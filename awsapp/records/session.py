@@ -18,17 +18,12 @@ from typing import TYPE_CHECKING
 
 from . import aws_file
 from .aws_file import PatientDataError
-from .database import (
-    Database,
-    DatabaseError,
-    PatientDeletedError,
-    PatientInTrashError,
-    StaleRevisionError,
-)
+from .database import Database
 from .patient import Patient
+from .store import DatabaseError, PatientDeletedError, PatientInTrashError, StaleRevisionError
 
 if TYPE_CHECKING:
-    from .database import FileMatch
+    from .store import FileMatch
 
 
 class SaveStatus(Enum):

@@ -36,17 +36,17 @@ from urllib.parse import urlsplit, urlunsplit
 
 from . import aws_file
 from .aws_file import PatientDataError
-from .database import (
+from .database import Database
+from .patient import Patient
+from .sqlite_driver import sqlite_reason
+from .store import (
     Change,
-    Database,
     DatabaseError,
     PatientDeletedError,
     StaleRevisionError,
     UnknownPatientError,
     reported_as,
-    sqlite_reason,
 )
-from .patient import Patient
 
 _REFUSED = (StaleRevisionError, PatientDeletedError)
 EVERY_CHANGE = -1
