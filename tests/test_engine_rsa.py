@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from awsapp.engine import rsa
-from awsapp.engine.inputs import parse_sheet
+from awsapp.engine.inputs import ANGLE_FIELDS, parse_sheet
 from awsapp.engine.rsa import (
     QUADRANTS,
     hemisphere_directions,
@@ -183,3 +183,47 @@ def test_an_answer_is_kept_so_the_report_does_not_test_the_points_again(monkeypa
     assert again == first
     with pytest.raises(AssertionError, match="tested again"):  # other settings: computed
         relative_surface_area(inputs, n_points=600, cache=ResultCache(tmp_path))
+
+
+def test_the_coarse_grid_gives_the_rsa_of_every_point_tested_on_50_arms(monkeypatch):
+    """Testing grid nodes first and only the lattice points near the reached region's
+    boundary one by one gives every arm's RSA within the lattice's own sampling error of
+    testing every point (random valid angle sets, both sides, 150-195 cm), with fewer
+    tests. At 1 000 points the grid is coarser (10°) than at the default 20 000 (3°).
+    Each point is tested once: the grid's way reads the lattice points from a memo."""
+    from awsapp.engine.inputs import SHOULDER_FIELDS
+
+    rng = np.random.default_rng(28)
+    n = 1000
+    asked = {"grid": 0, "every": 0}
+    reached = rsa._reached
+    every_point = rsa.lattice_reached
+    for _ in range(50):
+        row = {f: float(rng.integers(0, int(ANGLE_FIELDS[f][1]) // 5 + 1) * 5)
+               for f in SHOULDER_FIELDS}
+        inputs = parse_sheet({**row, "height_cm": float(rng.integers(150, 196)),
+                              "side": ("left", "right")[rng.integers(2)]})
+        memo = {}
+        results = {}
+        for way in ("every", "grid"):
+            def counted(i, s, pts, way=way):
+                asked[way] += len(pts)
+                keys = [p.tobytes() for p in pts]
+                new = [k for k in keys if k not in memo]
+                if new:
+                    fresh = reached(i, s, np.frombuffer(b"".join(new)).reshape(-1, 3))
+                    memo.update(zip(new, fresh))
+                return np.array([memo[k] for k in keys], dtype=bool)
+
+            monkeypatch.setattr(rsa, "_reached", counted)
+            monkeypatch.setattr(rsa, "lattice_reached", every_point if way == "grid"
+                                else lambda f, d: f(d))
+            results[way] = relative_surface_area(inputs, n_points=n, cache=None)
+        new, old = results["grid"], results["every"]
+        pairs = [(new["total"], old["total"])] + [
+            (new["quadrants"][q], old["quadrants"][q]) for q in QUADRANTS]
+        for a, b in pairs:
+            sampling = np.sqrt(max(b * (1 - b), 1.0 / n) / n)
+            assert abs(a - b) <= sampling, (row, a, b)
+    assert asked["every"] == 50 * n
+    assert asked["grid"] < 0.7 * asked["every"]

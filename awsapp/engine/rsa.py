@@ -40,6 +40,13 @@ Deviations, all because the model knows more than a camera:
 
 Points: a Fibonacci (golden-angle) lattice on the hemisphere, uniform in the coordinate along
 the anterior axis, so every point stands for the same area (Archimedes' hat-box theorem).
+Not every point is tested (`lattice_reached`): a coarse grid of directions is tested first,
+and a lattice point whose 4 × 4 surrounding grid nodes all agree takes their answer; only
+points near the boundary of the reached region are tested one by one. So the exact test
+runs about a quarter as often (a cohort's row spent a quarter of its time here), and the
+answer differs from testing every point only where a reached or unreached patch smaller
+than the grid's spacing (about 3° at 20 000 points) slips between nodes
+(`tests/test_engine_rsa.py` holds both within their sampling error on 50 arms).
 """
 
 from __future__ import annotations
@@ -89,6 +96,38 @@ def occupancy_reached(occ: Occupancy, pts: np.ndarray) -> np.ndarray:
     return value >= 0.5
 
 
+def _node_grid(n_points: int) -> tuple[int, int]:
+    """Rows along y and nodes around of the coarse grid: about one node per six points."""
+    ny = max(4, int(round(math.sqrt(n_points / 12.0))))
+    return ny, 2 * ny
+
+
+def lattice_reached(reached, dirs: np.ndarray) -> np.ndarray:
+    """`reached(d)` (bool per direction) for every direction of the lattice `dirs`, with
+    fewer calls: grid nodes (y = j / ny, azimuth 2πk / nφ) first, then only the directions
+    whose 4 × 4 block of surrounding nodes is mixed."""
+    ny, nphi = _node_grid(len(dirs))
+    y = np.arange(ny + 1) / ny
+    phi = 2.0 * math.pi * np.arange(nphi) / nphi
+    ring = np.sqrt(1.0 - y * y)[:, None]
+    nodes = np.stack([ring * np.cos(phi), np.broadcast_to(y[:, None], (ny + 1, nphi)),
+                      ring * np.sin(phi)], axis=-1).reshape(-1, 3)
+    value = np.asarray(reached(nodes), dtype=bool).reshape(ny + 1, nphi)
+    j = np.minimum((dirs[:, 1] * ny).astype(np.int64), ny - 1)
+    az = np.mod(np.arctan2(dirs[:, 2], dirs[:, 0]), 2.0 * math.pi)
+    k = np.minimum((az / (2.0 * math.pi / nphi)).astype(np.int64), nphi - 1)
+    count = np.zeros(len(dirs), dtype=np.int64)
+    for dj in range(-1, 3):
+        rows = np.clip(j + dj, 0, ny)
+        for dk in range(-1, 3):
+            count += value[rows, (k + dk) % nphi]
+    hit = count == 16
+    mixed = (count > 0) & (count < 16)
+    if mixed.any():
+        hit[mixed] = np.asarray(reached(dirs[mixed]), dtype=bool)
+    return hit
+
+
 def _reached(inputs: ArmInputs, settings: Settings, pts: np.ndarray) -> np.ndarray:
     """Which world points (cm, on the arm's own side) the wrist reaches."""
     if has_girdle(settings):
@@ -116,8 +155,10 @@ def relative_surface_area(inputs: ArmInputs, settings: Settings | None = None,
     if n_points < 100:
         raise ValueError("n_points must be at least 100")
     settings = settings or Settings()
+    # "grid": answers of the node-grid lattice (lattice_reached), which may differ in the
+    # last point from an earlier cache's every-point answers
     key = result_key(inputs.to_dict(), {**settings.to_dict(),
-                                        "rsa": [n_points, radius_fraction]})
+                                        "rsa": [n_points, radius_fraction, "grid"]})
     entry = cache.get(key) if cache is not None else None
     if entry is None:
         entry = {"meta": _surface_area(inputs, settings, n_points, radius_fraction)}
@@ -133,7 +174,7 @@ def _surface_area(inputs: ArmInputs, settings: Settings, n_points: int,
     lateral = -1.0 if inputs.side == "left" else 1.0
     shoulder = np.array([lateral * seg.shoulder_girdle, 0.0, 0.0])
     dirs = hemisphere_directions(n_points)
-    hit = _reached(inputs, settings, shoulder + radius * dirs)
+    hit = lattice_reached(lambda d: _reached(inputs, settings, shoulder + radius * d), dirs)
     out = lateral * dirs[:, 0] > 0
     above = dirs[:, 2] > 0
     masks = {"Q1": ~out & above, "Q2": ~out & ~above, "Q3": out & above, "Q4": out & ~above}
