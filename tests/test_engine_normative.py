@@ -1,6 +1,8 @@
 """The normal arm: normative RoM, its inputs and its workspace against the engine."""
 
-from dataclasses import asdict
+from dataclasses import asdict, replace
+
+import numpy as np
 
 import pytest
 
@@ -74,3 +76,43 @@ def test_scales_with_height_cubed_and_is_side_independent():
     right = normative_reference(180, "right")
     assert right.volume_dm3 == pytest.approx(tall.volume_dm3, rel=0.01)
     assert right.shoulder_cm[0] > 0 > tall.shoulder_cm[0]
+
+
+@pytest.mark.parametrize("model", ["simplified", "shoulder-complex"])
+def test_a_workspace_scaled_to_another_height_is_the_one_computed_there(model):
+    """Similarity in H (`WorkspaceResult.scaled`), against direct computations at 150 and
+    195 cm from 180 cm, both sides. The papers' method gives the same points, grid, volume
+    and bound to rounding (before the sweep snapped points on a cell face, 4-6 of the
+    simplified model's 85 184 cells went one way or the other with the sign of a rounding
+    error: 0.01 % of V). The converged method's exact test decides some lattice corners on
+    its margin's zero plateau by rounding (docs/cohorts.md), so there the scaled and the
+    direct volume agree within their bounds, which agree to a few per cent (checked on the
+    default model, the batch's)."""
+    paper = Settings(model=model, method="paper", resolution_deg=5.0, rel_error=0.1)
+    base = compute(normative_inputs(180, "left"), paper, cache=None)
+    for height, side in ((150, "right"), (195, "left")):
+        want = compute(normative_inputs(height, side), paper, cache=None)
+        got = base.scaled(normative_inputs(height, side))
+        assert got.volume_dm3 == pytest.approx(want.volume_dm3, rel=1e-12)
+        assert got.error_dm3 == pytest.approx(want.error_dm3, rel=1e-12)
+        assert got.points.shape == want.points.shape
+        assert np.allclose(got.points, want.points, rtol=0, atol=1e-4)  # float32 in cache
+        assert np.allclose(got.occupancy.origin, want.occupancy.origin, rtol=1e-12)
+        assert np.array_equal(got.occupancy.fraction, want.occupancy.fraction)
+        assert got.shoulder_cm == pytest.approx(want.shoulder_cm, rel=1e-12)
+        assert got.indices["compactness"] == pytest.approx(want.indices["compactness"],
+                                                           rel=1e-9)
+    if model != "simplified":  # the converged shoulder complex takes 3x longer; same code
+        return
+    converged = Settings(model=model)
+    base = compute(normative_inputs(180, "left"), converged, cache=None)
+    want = compute(normative_inputs(195, "left"), converged, cache=None)
+    got = base.scaled(normative_inputs(195, "left"))
+    assert got.error_dm3 == pytest.approx(base.error_dm3 * (195 / 180) ** 3, rel=1e-12)
+    assert abs(got.volume_dm3 - want.volume_dm3) <= got.error_dm3 + want.error_dm3
+    assert got.error_dm3 == pytest.approx(want.error_dm3, rel=0.05)
+    assert got.converged and want.converged
+    with pytest.raises(ValueError, match="same ranges"):
+        base.scaled(replace(normative_inputs(195, "left"), mode="passive"))
+    with pytest.raises(ValueError, match="from the height"):
+        base.scaled(normative_inputs(195, "left", segments_cm=Segments(25, 33, 27)))

@@ -222,10 +222,15 @@ def _cell(value) -> str:
 
 
 def _worker_init(threads: int) -> None:
-    """Ctrl-C is the main process's to handle: it stops the pool and keeps the written rows."""
+    """Ctrl-C is the main process's to handle: it stops the pool and keeps the written rows.
+    The kernels are loaded from numba's cache before the first row (the parent filled it),
+    while the other workers start."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     global _WORKER_THREADS
     _WORKER_THREADS = threads
+    from awsapp.engine.kernels import prepare
+
+    prepare()
 
 
 _WORKER_THREADS = 1
@@ -403,6 +408,9 @@ def _local_results(tasks: list, jobs: int, threads: int):
         for key, inputs, settings in tasks:
             yield key, measure(inputs, settings, threads)
         return
+    from awsapp.engine.kernels import prepare
+
+    prepare()  # compiled once here if the cache is cold, not by every worker at once
     context = multiprocessing.get_context("spawn")  # no fork of a process with engine threads
     pool = context.Pool(min(jobs, len(tasks)), initializer=_worker_init, initargs=(threads,))
     try:

@@ -86,10 +86,28 @@ def normative_row_inputs(shared: dict, source: str = "AAOS") -> ArmInputs:
     return parse_sheet({**asdict(normative_rom(source)), "mode": "active", **shared})
 
 
+REFERENCE_HEIGHT_CM = 180.0
+"""The height at which the normal arm is computed; every other height is scaled from it
+(at 180 cm, the demo patient's, the result is the direct one)."""
+
+
 def normative_reference(height_cm, side: str, settings: Settings | None = None,
                         source: str = "AAOS", segments_cm: Segments | None = None,
                         progress=None, cancel=None,
                         cache: ResultCache | None = DEFAULT_CACHE) -> WorkspaceResult:
-    """The workspace of the normal arm: `compute` of `normative_inputs`, cached likewise."""
+    """The workspace of the normal arm: `compute` of `normative_inputs`, cached likewise.
+
+    With the segments from the height, the normal arm is computed once per model and
+    settings, left, at REFERENCE_HEIGHT_CM, and scaled to the height and side asked
+    (`WorkspaceResult.scaled`: the model is similar in H). A cohort of many heights so
+    computes one normal arm instead of one per height and side (0.9 s each). The scaled
+    volume is as exact as a direct computation, within the same bound, but not the same
+    number to the last digit: the two draw their Monte Carlo points and lattice corners at
+    other places (docs/cohorts.md, "Where the time of one row goes").
+    """
     inputs = normative_inputs(height_cm, side, source, segments_cm)
-    return compute(inputs, settings, progress=progress, cancel=cancel, cache=cache)
+    if segments_cm is not None:  # measured lengths are not proportional to the height
+        return compute(inputs, settings, progress=progress, cancel=cancel, cache=cache)
+    base = compute(normative_inputs(REFERENCE_HEIGHT_CM, "left", source), settings,
+                   progress=progress, cancel=cancel, cache=cache)
+    return base.scaled(inputs)

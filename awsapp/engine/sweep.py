@@ -45,6 +45,10 @@ from .params import (
     P_TCY,
 )
 
+SNAP = 1e-9
+"""Cells (a billionth) added to a wrist point's grid coordinate before it is binned: the
+same cell for a point on a cell face at every height (see the sweep's binning)."""
+
 
 @njit(nogil=True, cache=True)
 def sweep_points(P, a_lo, a_hi, n_a, step, girdle_u, origin, h, grid, out, stride):
@@ -136,7 +140,12 @@ def sweep_points(P, a_lo, a_hi, n_a, step, girdle_u, origin, h, grid, out, strid
                         wz = sz + q1z * vy + q2z * vz
                         if not forearm_free and segment_hits_body(P, ex, ey, ez, wx, wy, wz):
                             continue
-                        fx, fy, fz = (wx - ox) * inv_h, (wy - oy) * inv_h, (wz - oz) * inv_h
+                        # a point on a cell face (the wrist at the shoulder's height, on
+                        # the lattice plane through it) goes to the upper cell whatever
+                        # the sign of its rounding, so the grid is the same at every H
+                        fx = (wx - ox) * inv_h + SNAP
+                        fy = (wy - oy) * inv_h + SNAP
+                        fz = (wz - oz) * inv_h + SNAP
                         if 0.0 <= fx < n and 0.0 <= fy < n and 0.0 <= fz < n:
                             ix, iy, iz = int(fx), int(fy), int(fz)
                             if grid[ix, iy, iz] == CANDIDATE:

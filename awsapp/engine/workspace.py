@@ -73,6 +73,40 @@ class WorkspaceResult:
             points=pts, shoulder_cm=shoulder, indices=compute_indices(occ, shoulder, side),
             elapsed_s=self.elapsed_s, notes=self.notes, from_cache=self.from_cache)
 
+    def scaled(self, inputs: ArmInputs) -> WorkspaceResult:
+        """This workspace for the same ranges of motion at another height and side.
+
+        Every length of the model is a fraction of the body height H (the segments from
+        Winter's fractions, the body from `BodySettings`, the grid from the reach; every
+        limit is an angle), so the reachable set at H is the set at H0 scaled by s = H/H0:
+        points and the grid scale by s, volumes and their errors by s³, an unbiased estimate
+        stays unbiased and its bound (three standard errors) scales with it. Only for
+        segments from the height (measured lengths are not proportional to H).
+        """
+        if self.inputs.segments_cm is not None or inputs.segments_cm is not None:
+            raise ValueError("only a workspace with segments from the height scales")
+        if (inputs.rom, inputs.mode) != (self.inputs.rom, self.inputs.mode):
+            raise ValueError("a workspace scales only to the same ranges of motion")
+        own = self if self.inputs.side == "left" else self.mirrored()
+        s = inputs.height_cm / own.inputs.height_cm
+        occ = Occupancy(own.occupancy.fraction, own.occupancy.origin * s,
+                        own.occupancy.cell_cm * s)
+        points, shoulder = own.points * s, own.shoulder_cm * s
+        if inputs.side == "right":
+            occ = _mirror_occupancy(occ)
+            points = points * np.array([-1.0, 1.0, 1.0])
+            shoulder = shoulder * np.array([-1.0, 1.0, 1.0])
+        cube = s ** 3
+        levels = [{**lv, "cell_cm": lv["cell_cm"] * s,
+                   **{k: lv[k] * cube for k in ("inner_dm3", "surface_dm3", "volume_dm3")}}
+                  for lv in own.levels]
+        return WorkspaceResult(
+            inputs=inputs, settings=self.settings, volume_dm3=own.volume_dm3 * cube,
+            error_dm3=own.error_dm3 * cube, method=own.method, converged=own.converged,
+            levels=levels, occupancy=occ, points=points, shoulder_cm=shoulder,
+            indices=compute_indices(occ, shoulder, inputs.side), elapsed_s=own.elapsed_s,
+            notes=own.notes, from_cache=own.from_cache)
+
     def to_json(self) -> dict:
         """Everything but the arrays, for `compute --json`, reports and files."""
         return {
