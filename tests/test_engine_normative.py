@@ -3,7 +3,6 @@
 from dataclasses import asdict, replace
 
 import numpy as np
-
 import pytest
 
 from awsapp.engine.inputs import ANGLE_FIELDS, InputError, Segments

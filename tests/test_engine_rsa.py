@@ -206,13 +206,13 @@ def test_the_coarse_grid_gives_the_rsa_of_every_point_tested_on_50_arms(monkeypa
         memo = {}
         results = {}
         for way in ("every", "grid"):
-            def counted(i, s, pts, way=way):
+            def counted(i, s, pts, way=way, memo=memo):
                 asked[way] += len(pts)
                 keys = [p.tobytes() for p in pts]
                 new = [k for k in keys if k not in memo]
                 if new:
                     fresh = reached(i, s, np.frombuffer(b"".join(new)).reshape(-1, 3))
-                    memo.update(zip(new, fresh))
+                    memo.update(zip(new, fresh, strict=True))
                 return np.array([memo[k] for k in keys], dtype=bool)
 
             monkeypatch.setattr(rsa, "_reached", counted)
