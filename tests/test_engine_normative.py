@@ -115,3 +115,24 @@ def test_a_workspace_scaled_to_another_height_is_the_one_computed_there(model):
         base.scaled(replace(normative_inputs(195, "left"), mode="passive"))
     with pytest.raises(ValueError, match="from the height"):
         base.scaled(normative_inputs(195, "left", segments_cm=Segments(25, 33, 27)))
+
+
+def test_a_cohorts_normal_arms_are_one_computation_scaled(tmp_path):
+    """scaled=True (the batch, the cohort window): one workspace per model and settings, at
+    180 cm on the left, whatever the heights and sides asked; the patient's own (default)
+    is computed at its height."""
+    from awsapp.engine.cache import ResultCache
+    from awsapp.engine.normative import REFERENCE_HEIGHT_CM
+
+    paper = Settings(method="paper", resolution_deg=5.0, rel_error=0.1)
+    cache = ResultCache(tmp_path)
+    got = {(h, side): normative_reference(h, side, paper, cache=cache, scaled=True)
+           for h, side in ((150, "left"), (163, "right"), (195, "right"))}
+    assert len(list(tmp_path.glob("*.npz"))) == 1  # the reference arm only
+    base = compute(normative_inputs(REFERENCE_HEIGHT_CM, "left"), paper, cache=None)
+    for (h, side), result in got.items():
+        assert result.inputs == normative_inputs(h, side)
+        assert result.volume_dm3 == pytest.approx(base.volume_dm3 * (h / 180) ** 3, rel=1e-12)
+        assert (result.shoulder_cm[0] > 0) == (side == "right")
+    normative_reference(163, "right", paper, cache=cache)
+    assert len(list(tmp_path.glob("*.npz"))) == 2  # the direct one is computed at 163 cm

@@ -34,7 +34,8 @@ def _cuff_patient() -> Patient:
 def expected(patient):
     """Each visit's volume and the normal arm's, computed here (the window's workers then
     take them from the same result cache)."""
-    normal = normative_reference(patient.height_cm, patient.side, Settings()).volume_dm3
+    normal = normative_reference(patient.height_cm, patient.side, Settings(),
+                                 scaled=True).volume_dm3
     return {v.date: (compute(patient.visit_inputs(v), Settings()).volume_dm3, normal)
             for v in patient.visits}
 

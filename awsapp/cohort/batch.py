@@ -184,7 +184,7 @@ def measure(inputs: ArmInputs, settings: Settings, threads: int | None = None) -
     try:
         result = compute(inputs, settings, threads=threads)
         normal = normative_reference(inputs.height_cm, inputs.side, settings,
-                                     segments_cm=inputs.segments_cm)
+                                     segments_cm=inputs.segments_cm, scaled=True)
         rsa = relative_surface_area(inputs, settings)
         targets = reachable_targets(inputs, settings, compute_fn=lambda i, s: result)
     except MemoryBudgetError as exc:

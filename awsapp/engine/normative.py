@@ -94,19 +94,22 @@ REFERENCE_HEIGHT_CM = 180.0
 def normative_reference(height_cm, side: str, settings: Settings | None = None,
                         source: str = "AAOS", segments_cm: Segments | None = None,
                         progress=None, cancel=None,
-                        cache: ResultCache | None = DEFAULT_CACHE) -> WorkspaceResult:
+                        cache: ResultCache | None = DEFAULT_CACHE,
+                        scaled: bool = False) -> WorkspaceResult:
     """The workspace of the normal arm: `compute` of `normative_inputs`, cached likewise.
 
-    With the segments from the height, the normal arm is computed once per model and
-    settings, left, at REFERENCE_HEIGHT_CM, and scaled to the height and side asked
-    (`WorkspaceResult.scaled`: the model is similar in H). A cohort of many heights so
-    computes one normal arm instead of one per height and side (0.9 s each). The scaled
-    volume is as exact as a direct computation, within the same bound, but not the same
-    number to the last digit: the two draw their Monte Carlo points and lattice corners at
-    other places (docs/cohorts.md, "Where the time of one row goes").
+    scaled (for cohorts, the batch and the cohort window): with the segments from the
+    height, the normal arm is computed once per model and settings, left, at
+    REFERENCE_HEIGHT_CM, and scaled to the height and side asked (`WorkspaceResult.scaled`:
+    the model is similar in H), so a cohort of many heights computes one normal arm instead
+    of one per height and side (3 s of CPU each on the loaded machine). The scaled volume is
+    as exact as a direct computation, within the same bound, but not the same number to the
+    last digit: the converged method draws its Monte Carlo points and lattice corners at
+    other places (docs/engine-speed.md, "Similarity in the height"). Without it, the
+    patient's own height is computed directly, as the window's sheet row Vn is.
     """
     inputs = normative_inputs(height_cm, side, source, segments_cm)
-    if segments_cm is not None:  # measured lengths are not proportional to the height
+    if not scaled or segments_cm is not None:  # measured lengths do not scale with H
         return compute(inputs, settings, progress=progress, cancel=cancel, cache=cache)
     base = compute(normative_inputs(REFERENCE_HEIGHT_CM, "left", source), settings,
                    progress=progress, cancel=cancel, cache=cache)

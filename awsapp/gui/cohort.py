@@ -57,7 +57,8 @@ def _measure(state, inputs, settings) -> tuple[float, float, float]:
     result = compute(inputs, settings, progress=state.set_progress,
                      cancel=state.cancel_event)
     normal = normative_reference(inputs.height_cm, inputs.side, settings,
-                                 segments_cm=inputs.segments_cm, cancel=state.cancel_event)
+                                 segments_cm=inputs.segments_cm, cancel=state.cancel_event,
+                                 scaled=True)  # as the batch: one normal arm per cohort
     return result.volume_dm3, result.error_dm3, normal.volume_dm3
 
 
