@@ -15,6 +15,11 @@ CI shares its machine with other work, so the tests check what the window does (
 drawing per typed row, nothing built on the GUI thread, the feedback inside the key's own
 handler, the preview computing nothing again) and this command checks how fast (issue 31).
 
+Then the shoulder complex (issue 30): the model switched to it (`sc_switch_first_figure_s`,
+until every visit shows a figure, marked "≈" or converged; `sc_switch_converged_s`), and a
+new visit typed into row 5: from its last key to its "≈" figure (`sc_row_first_figure_s`,
+the papers' procedure) and to the converged volume (`sc_row_converged_s`).
+
 Then the cohort window on 10 000 visits (`cohort_rows`): `cohort_sort_10k_s`, a click on the
 volume heading until the table is repainted, `cohort_filter_10k_s`, a diagnosis filter until
 the table is repainted (goal 0.1 s each, issue 28), and `cohort_plot_10k_s`, the plot redrawn
@@ -36,12 +41,16 @@ from awsapp import paths
 NEW_VISIT = {"flexion": "131", "retroflexion": "41", "abduction": "97", "adduction": "11",
              "external_rotation": "43", "internal_rotation": "52"}
 """A visit no earlier run left in a cache (the cache folder is new anyway)."""
+SC_VISIT = {"flexion": "118", "retroflexion": "37", "abduction": "103", "adduction": "14",
+            "external_rotation": "39", "internal_rotation": "57"}
+"""The shoulder-complex visit typed into row 5."""
 SETTLE_S = 600
 GOALS = {"typing_worst_gap_s": 0.1, "invalid_cell_feedback_s": 0.1, "preview_warm_s": 5.0,
-         "cohort_sort_10k_s": 0.1, "cohort_filter_10k_s": 0.1}
+         "sc_row_first_figure_s": 0.5, "cohort_sort_10k_s": 0.1, "cohort_filter_10k_s": 0.1}
 """Seconds: the longest the GUI thread may be away while a visit is typed; from Tab on a
 wrong value to the window free again (red, the reason, the focus on); from Print to the
-preview when the rows' results are at hand; sorting and filtering the cohort window's
+preview when the rows' results are at hand; from the last key of a shoulder-complex row to
+its first ("≈") figure (300 ms of it is the pause the window waits for); sorting and filtering the cohort window's
 10 000 visits until the table is repainted."""
 WRONG_VALUES = (("flexion", "190"), ("abduction", "abc"), ("adduction", "-5"),
                 ("internal_rotation", "200"))
@@ -135,6 +144,7 @@ def _run_in(folder: Path) -> dict:
         _wait(app, lambda: settled(window) and window.training.reach_text() != "")
         report["invalid_cell_feedback_s"] = _wrong_value_feedback(app, window)
         report["preview_warm_s"] = _preview_warm(app, window)
+        report.update(_shoulder_complex_figures(app, window))
         report["typing_worst_gap_s"] = report["typing"]["worst_gap_ms"] / 1000
         report.update(cohort_figures(app))
     finally:
@@ -181,6 +191,42 @@ def _wrong_value_feedback(app, window) -> float:
                 worst = max(worst, taken)
         _wait(app, lambda: settled(window))
     return worst
+
+
+def _shoulder_complex_figures(app, window) -> dict:
+    """Seconds from the model switch to a figure in every visit and to every one converged;
+    then from the last key of a new visit in row 5 to its "≈" figure and to its converged
+    one (the result cell's state, polled every 2 ms)."""
+    from PySide6.QtCore import Qt
+    from PySide6.QtTest import QTest
+
+    from awsapp.gui.fields import ResultLabel
+    from awsapp.gui.latency import settled, type_keys, type_row
+
+    figures, visits = {}, [r for r in window.table.visits if not r.is_blank()]
+    combo = window.arm.model
+    start = time.perf_counter()
+    combo.setCurrentIndex(combo.findData("shoulder-complex"))
+    shown = (ResultLabel.ESTIMATE, ResultLabel.CURRENT)
+    _wait(app, lambda: all(r.result.state in shown for r in visits))
+    figures["sc_switch_first_figure_s"] = time.perf_counter() - start
+    _wait(app, lambda: all(window.results.is_current(r.key) for r in visits))
+    figures["sc_switch_converged_s"] = time.perf_counter() - start
+    _wait(app, lambda: settled(window))
+    row, last = window.table.visits[4], list(SC_VISIT)[-1]
+    type_row(row, {k: v for k, v in SC_VISIT.items() if k != last})  # not complete yet
+    _wait(app, lambda: settled(window))
+    edit = row.edits[last]
+    QTest.mouseClick(edit, Qt.MouseButton.LeftButton)
+    type_keys(edit, SC_VISIT[last][:-1])  # the next key follows before the pause
+    start = time.perf_counter()
+    type_keys(edit, SC_VISIT[last][-1], key_ms=0)
+    _wait(app, lambda: row.result.state in shown)
+    figures["sc_row_first_figure_s"] = time.perf_counter() - start
+    _wait(app, lambda: window.results.is_current(row.key))
+    figures["sc_row_converged_s"] = time.perf_counter() - start
+    _wait(app, lambda: settled(window))
+    return figures
 
 
 def _preview_warm(app, window) -> float:
@@ -290,6 +336,8 @@ def print_report(report: dict, as_json: bool) -> None:
     for key, goal in GOALS.items():
         met = "met" if report[key] <= goal else "NOT met"
         print(f"{key:28s} {report[key]:7.3f} s   goal <= {goal:g} s: {met}")
+    for key in ("sc_switch_first_figure_s", "sc_switch_converged_s", "sc_row_converged_s"):
+        print(f"{key:28s} {report[key]:7.3f} s")
     for key in ("cohort_sort_10k_s", "cohort_filter_10k_s", "cohort_plot_10k_s"):
         print(f"{key:28s} {report[key]:7.3f} s   of which the GUI thread's CPU "
               f"{report[key[:-2] + '_cpu_s']:.3f} s")

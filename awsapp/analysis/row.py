@@ -11,10 +11,25 @@ more of each limit adds) and the agreement of a measured reach with the workspac
 
 from __future__ import annotations
 
-from awsapp.engine.cache import DEFAULT_CACHE
+from awsapp.engine.cache import DEFAULT_CACHE, result_key
 from awsapp.engine.inputs import ArmInputs
 from awsapp.engine.settings import Settings
+from awsapp.engine.training import estimate_settings
 from awsapp.engine.workspace import WorkspaceResult, compute
+
+
+def first_estimate(inputs: ArmInputs, settings: Settings, cancel=None,
+                   cache=DEFAULT_CACHE) -> WorkspaceResult | None:
+    """The row's volume by the papers' own procedure (`training.estimate_settings`: the
+    cube method at 5° and ν = 10 %, the same model and conventions), tens of times quicker
+    than the converged one, for the window to show marked "≈" while that one is computed
+    (issue 30: a shoulder-complex row took 4-6 s). None when it would tell nothing new:
+    the settings are the papers' already, or the converged result is in the cache."""
+    rough = estimate_settings(settings)
+    if rough == settings or (cache is not None and cache.get(
+            result_key(inputs.to_dict(), settings.to_dict())) is not None):
+        return None
+    return compute(inputs, rough, cancel=cancel, cache=cache)
 
 
 def workspace(inputs: ArmInputs, settings: Settings, progress=None, cancel=None,

@@ -192,15 +192,17 @@ class ElidedLabel(QLabel):
 
 
 class ResultLabel(ElidedLabel):
-    """A result cell: current, out of date (grey, struck through), an error, or empty.
+    """A result cell: current, a first estimate ("≈", italic), out of date (grey, struck
+    through), an error, or empty.
 
     A number is shown as current only while it belongs to exactly what the row holds; any
     edit turns it stale at once, so an old volume is never read as the new one.
     """
 
-    EMPTY, CURRENT, STALE, ERROR, NOTE = "empty", "current", "stale", "error", "note"
-    _COLOURS = {"current": "#111111", "stale": "#9a9a9a", "error": "#c62828", "note": "#666666",
-                "empty": "#666666"}
+    EMPTY, CURRENT, ESTIMATE, STALE, ERROR, NOTE = ("empty", "current", "estimate", "stale",
+                                                    "error", "note")
+    _COLOURS = {"current": "#111111", "estimate": "#333333", "stale": "#9a9a9a",
+                "error": "#c62828", "note": "#666666", "empty": "#666666"}
 
     def __init__(self, parent=None):
         super().__init__(parent)
@@ -211,6 +213,11 @@ class ResultLabel(ElidedLabel):
     def show_current(self, text: str, tooltip: str = "") -> None:
         self.value_text = text
         self._set(self.CURRENT, text, tooltip)
+
+    def show_estimate(self, text: str, tooltip: str) -> None:
+        """The row's volume by the papers' procedure, until the converged one replaces it."""
+        self.value_text = text
+        self._set(self.ESTIMATE, text, tooltip)
 
     def mark_stale(self, why: str | None = None) -> None:
         if self.value_text:
@@ -238,6 +245,6 @@ class ResultLabel(ElidedLabel):
     def _apply(self) -> None:
         font = QFont(self.font())
         font.setStrikeOut(self.state == self.STALE)
-        font.setItalic(self.state in (self.NOTE, self.STALE))
+        font.setItalic(self.state in (self.NOTE, self.STALE, self.ESTIMATE))
         self.setFont(font)
         self.setStyleSheet(f"QLabel {{ color: {self._COLOURS[self.state]}; }}")

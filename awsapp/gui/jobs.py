@@ -1,5 +1,7 @@
-"""The work done off the GUI thread for one sheet row: engine compute and its envelope; then,
-apart so the row's result is not held back by it, its relative surface area (RSA).
+"""The work done off the GUI thread for one sheet row: first the volume by the papers' own
+procedure (a partial answer, `RowEstimate`, shown marked "≈"), then the converged compute
+and its envelope; then, apart so the row's result is not held back by it, its relative
+surface area (RSA).
 
 `compute_row` is a plain task function for `tasks.TaskRunner`: it gets the task state and
 returns a `RowOutcome` of arrays and meshes (no widgets, no rendering). The envelope mesh is
@@ -12,7 +14,7 @@ from dataclasses import dataclass
 
 from PySide6.QtCore import QCoreApplication
 
-from awsapp.analysis.row import surface, workspace
+from awsapp.analysis.row import first_estimate, surface, workspace
 from awsapp.engine.inputs import ArmInputs
 from awsapp.engine.settings import Settings
 from awsapp.engine.volume import MemoryBudgetError
@@ -35,12 +37,27 @@ class RowOutcome:
     cubes: object | None = None  # pyvista.PolyData: its raw cubes
 
 
+@dataclass
+class RowEstimate:
+    """A row's first answer (`analysis.row.first_estimate`), for the settings it stands in
+    for: shown until the converged `RowOutcome` of the same inputs and settings comes."""
+
+    key: str
+    inputs: ArmInputs
+    settings: Settings  # the settings of the converged result that follows
+    result: WorkspaceResult  # by the papers' procedure
+
+
 def compute_row(state, key: str, inputs: ArmInputs, settings: Settings, mirror: bool
                 ) -> RowOutcome:
     """Compute one row's workspace; `mirror` puts the healthy arm onto the involved side.
-    Settings over the memory budget are refused before anything large is allocated (the
-    check loads the engine's kernels, so it runs here, never on the GUI thread)."""
+    A first estimate goes ahead as a partial answer unless the result is cached. Settings
+    over the memory budget are refused before anything large is allocated (the check
+    loads the engine's kernels, so it runs here, never on the GUI thread)."""
     try:
+        rough = first_estimate(inputs, settings, cancel=state.cancel_event)
+        if rough is not None:
+            state.set_partial(RowEstimate(key, inputs, settings, rough))
         result = workspace(inputs, settings, progress=lambda f: state.set_progress(0.9 * f),
                            cancel=state.cancel_event)
     except MemoryBudgetError as exc:

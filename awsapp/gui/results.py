@@ -27,7 +27,7 @@ from awsapp.engine.volume import has_girdle
 from awsapp.records.patient import ROM_FIELDS
 
 from .i18n import field_messages, localized, number, sheet_label
-from .jobs import RowOutcome, compute_row
+from .jobs import RowEstimate, RowOutcome, compute_row
 from .rom_table import RomRow, RomTable
 from .tasks import Lane
 
@@ -68,9 +68,11 @@ class RowResults(QObject):
         self.reference = "healthy"
         self.normal_runner = normal_runner
         table.row_edited.connect(self.row_edited)
+        runner.partial.connect(self._on_estimate)
         runner.finished.connect(self._on_finished)
         runner.failed.connect(self._on_failed)
         runner.refused.connect(self._on_refused)
+        self.normal_runner.partial.connect(lambda _key, estimate: self._normal_estimate(estimate))
         self.normal_runner.finished.connect(lambda _key, outcome: self._normal_finished(outcome))
         self.normal_runner.failed.connect(lambda _key, message: self._normal_failed(message))
         self.normal_runner.refused.connect(lambda _key, message: self._normal_refused(message))
@@ -270,6 +272,24 @@ class RowResults(QObject):
         self.message.emit(self.tr("{0}  (from cache)").format(text) if outcome.result.from_cache
                           else text)
         self.result_ready.emit(key, outcome)
+
+    def _on_estimate(self, key, estimate: RowEstimate) -> None:
+        """The papers' figure, marked "≈", while the converged one is computed; nothing else
+        (%, comparison, figure) takes it, they wait for the converged result."""
+        row = self.table.row(key)
+        inputs, _ = self._validate(row, show=False)
+        if inputs != estimate.inputs or estimate.settings != self.settings:
+            return
+        res = estimate.result
+        row.result.show_estimate("≈ " + localized(res.sheet_text(key)), self.tr(
+            "Estimate by the papers' procedure (5° steps, ν = 10 %), shown while the "
+            "converged volume is computed; it replaces this figure when it comes"))
+        self.message.emit(self.tr("{0}: estimate, computing the converged volume …").format(
+            key))
+
+    def _normal_estimate(self, estimate: RowEstimate) -> None:
+        if estimate.inputs == self.normal_inputs() and estimate.settings == self.settings:
+            self.normal_text.emit("≈ " + localized(estimate.result.sheet_text(NORMAL_KEY)))
 
     def _normal_finished(self, outcome: RowOutcome) -> None:
         if outcome.inputs != self.normal_inputs() or outcome.settings != self.settings:
