@@ -9,7 +9,7 @@ import datetime as dt
 
 import pytest
 from PySide6.QtCore import QPoint, Qt
-from PySide6.QtWidgets import QApplication, QLineEdit
+from PySide6.QtWidgets import QAbstractButton, QApplication, QLineEdit, QWidget
 
 from awsapp.gui.fields import INVALID_STYLE
 from awsapp.records.demo import demo_patient
@@ -134,12 +134,19 @@ def test_the_birth_calendar_opens_forty_years_back_and_a_click_takes_the_day(qtb
 
 
 PAPER_ORDER = ["name", "birth_date", "register_number", "diagnosis", "patient_notes", "side",
-               "height_cm"] + [
+               "height_cm", "model"] + [
     f"{key}_{cell}" for key in ("V1", "V2", "V3", "V4", "V5", "V6", "Vh") for cell in (
         "date", "flexion", "retroflexion", "abduction", "adduction", "external_rotation",
-        "internal_rotation", "elbow_flexion", "elbow_extension", "mode", "notes")]
+        "internal_rotation", "elbow_flexion", "elbow_extension", "mode", "notes")] + [
+    "reference", "precise", "add_row"] + [
+    f"figure_{key}" for key in ("V1", "V2", "V3", "V4", "V5", "V6", "Vh", "Vn")] + [
+    "follow_sheet", "smoothed", "show_body", "show_points", "show_targets", "show_shoulder",
+    "view_anterior", "view_posterior", "view_lateral", "view_top", "view_reset"]
 """The sheet's cells as a therapist reads them; each row ends in its notes (issue 25: the
-notes, and the healthy row's date, were kept but had no cell)."""
+notes, and the healthy row's date, were kept but had no cell); the model beside H (issue
+30: it was skipped), then the Graphics block as it is read (the pose waits, disabled, until
+the shoulder complex is ticked; of Smoothed / Raw cubes Tab stops at the one chosen, as Qt
+does for radio buttons)."""
 
 
 def test_tab_walks_the_sheet_in_paper_order(qtbot, window):
@@ -153,11 +160,25 @@ def test_tab_walks_the_sheet_in_paper_order(qtbot, window):
     for name in reversed(PAPER_ORDER[:-1]):  # Shift+Tab walks back the same way
         qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_Backtab)
         assert QApplication.focusWidget().objectName() == name
+    walked = [QApplication.focusWidget()]  # on round to the name: every field is reached
+    for _ in range(400):
+        qtbot.keyClick(walked[-1], Qt.Key.Key_Tab)
+        if QApplication.focusWidget() is walked[0]:
+            break
+        walked.append(QApplication.focusWidget())
+    skipped_radio = {b for b in window.findChildren(QAbstractButton)
+                     if b.autoExclusive() and not b.isChecked()}
+    fields = [w for w in window.findChildren(QWidget)
+              if w.isVisible() and w.isEnabled() and w not in skipped_radio
+              and w.focusProxy() is None  # a tab widget gives its focus to its tab bar
+              and w.focusPolicy() & Qt.FocusPolicy.TabFocus == Qt.FocusPolicy.TabFocus]
+    assert [w.objectName() or type(w).__name__ for w in fields if w not in walked] == []
+    assert len(set(map(id, walked))) == len(walked)  # each once
 
 
 def test_enter_moves_on_like_tab(qtbot, window):
     for start, following in (("name", "birth_date"), ("birth_date", "register_number"),
-                             ("V1_flexion", "V1_retroflexion"), ("height_cm", "V1_date")):
+                             ("V1_flexion", "V1_retroflexion"), ("height_cm", "model")):
         edit = window.findChild(QLineEdit, start)
         edit.setFocus()
         qtbot.waitUntil(edit.hasFocus)

@@ -130,8 +130,10 @@ class GraphicsControls(QWidget):
 
         views = QGridLayout()
         views.setSpacing(4)
+        self.view_buttons: list[QPushButton] = []
         for i, (name, text) in enumerate(VIEWS.items()):
             button = QPushButton(self.tr(text), objectName=f"view_{name}")
+            self.view_buttons.append(button)
             button.clicked.connect(lambda _=False, n=name: self.view_requested.emit(n))
             views.addWidget(button, i // 3, i % 3)
         form.addRow(self.tr("View:"), views)
@@ -149,6 +151,12 @@ class GraphicsControls(QWidget):
                 box.clicked.connect(lambda *_: self.rows_picked.emit())
                 self.row_boxes[key] = box
             self._rows_grid.addWidget(box, i // 4, i % 4)
+
+    def focus_chain(self) -> list[QWidget]:
+        """The block as it is read: the rows, Follow the sheet, the surface, what to add,
+        the views (issue 30: the rows' boxes came after the 3-D view)."""
+        return [*self.row_boxes.values(), self.follow, self.smoothed, self.raw, self.body,
+                self.points, self.targets, self.shoulder, self.pose, *self.view_buttons]
 
     def check_only(self, keys: set[str]) -> None:
         """Tick exactly these rows (one change signal for all)."""

@@ -187,7 +187,7 @@ class ArmLine(QWidget):
         self.reference_changed.emit(self.reference_value())
 
     def focus_chain(self) -> list[QWidget]:
-        """side and H (the sheet's line), then what % is of and the precise option."""
+        """side, H and the model (the sheet's line), then what % is of and Precise."""
         return [self.side, self.height, self.model, self.reference, self.precise]
 
     def side_value(self) -> str:

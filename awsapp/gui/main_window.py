@@ -130,11 +130,14 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
             edit.installEventFilter(self._enter_moves_on)
 
     def _chain_tabs(self) -> None:
-        """Tab walks the sheet as it is read: the header, side and H, every row's cells,
-        then the rest of the sheet's line; Enter in a cell does the same (EnterMovesOn)."""
+        """Tab walks the window as the sheet is read: the header; side, H and the model
+        beside it (issue 30: it was skipped after H), which every row is computed with;
+        every row's cells; what % is of, Precise and Add row (rarely changed, so not
+        between H and the first visit); then the Graphics block, the tabs below it and the
+        view. Enter in a cell does the same (EnterMovesOn)."""
         line = self.arm.focus_chain()
-        chain = self.header.focus_chain() + line[:2] + self.table.focus_chain() + line[2:] \
-            + [self.add_row_button]
+        chain = self.header.focus_chain() + line[:3] + self.table.focus_chain() + line[3:] \
+            + [self.add_row_button] + self.controls.focus_chain() + [self.compare_tabs]
         for a, b in zip(chain, chain[1:], strict=False):
             QWidget.setTabOrder(a, b)
         if hasattr(self, "_enter_moves_on"):  # a row added later

@@ -266,6 +266,7 @@ class RomTable(QWidget):
         self.scroll.setWidget(self._visit_box)
         self.scroll.setWidgetResizable(True)
         self.scroll.setFrameShape(QFrame.Shape.NoFrame)
+        self.scroll.setFocusPolicy(Qt.FocusPolicy.NoFocus)  # a cell scrolls into view itself
         self.scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
         outer.addWidget(self.scroll)
 
@@ -297,8 +298,8 @@ class RomTable(QWidget):
         self._visit_layout.insertWidget(len(self.visits), row)
         self.visits.append(row)
         self._fit_scroll()
+        self.rows_changed.emit()  # first: the Graphics block gets the row's box
         self.focus_chain_changed.emit()
-        self.rows_changed.emit()
         return row
 
     def scroll_to_end(self) -> None:
