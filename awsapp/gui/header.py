@@ -15,12 +15,14 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from awsapp.engine.inputs import HEIGHT_RANGE_CM
 from awsapp.engine.numbers import NotANumber, parse_number
 from awsapp.records.aws_file import MAX_NOTES
 from awsapp.records.dates import BIRTH
 from awsapp.records.patient import Patient
 
 from .fields import DateEdit, ElidedLabel, FieldEdit
+from .i18n import number
 
 SIDE_TEXT = {"left": QT_TRANSLATE_NOOP("ArmLine", "Left shoulder"),
              "right": QT_TRANSLATE_NOOP("ArmLine", "Right shoulder")}
@@ -51,6 +53,9 @@ class HeaderForm(QWidget):
         self.birth_date.set_hint(self.tr("Birth date, e.g. 12.3.1968"))
         self.register_number = QLineEdit(objectName="register_number")
         self.register_number.setFixedWidth(160)
+        self.register_number.setToolTip(self.tr(
+            "The patient's number in the clinic's register, as on the sheet; two patients "
+            "with the same name are told apart by it"))
         self.diagnosis = QLineEdit(objectName="diagnosis", placeholderText=self.tr("Diagnosis"))
         grid.addWidget(QLabel(self.tr("Name and surname:")), 0, 0)
         grid.addWidget(self.name, 0, 1)
@@ -120,8 +125,10 @@ class ArmLine(QWidget):
             self.side.addItem(side_text(side), side)
         self.side.setToolTip(self.tr("The involved shoulder; the healthy row is the other arm"))
         self.height = FieldEdit("height_cm", 60, "cm")
-        self.height.set_hint(self.tr("Body height H in cm (segment lengths follow from it, "
-                                     "Winter)"))
+        self.height.set_hint(self.tr(
+            "Body height H: the patient's standing height, in cm, {lo} to {hi}; the lengths "
+            "of the upper arm and forearm follow from it (Winter's proportions)").format(
+                lo=number(HEIGHT_RANGE_CM[0], "g"), hi=number(HEIGHT_RANGE_CM[1], "g")))
         self.height_error = ElidedLabel(objectName="height_error")
         self.height_error.setMinimumWidth(80)
         self.height_error.setStyleSheet("QLabel { color: #c62828; }")
@@ -147,7 +154,9 @@ class ArmLine(QWidget):
             "(the shoulder girdle follows the arm's elevation; J. Biomech. 2007). The user "
             "guide (F1) names the papers."))
         self.precise = QCheckBox(self.tr("Precise (ν = 1 %)"), objectName="precise")
-        self.precise.setToolTip(self.tr("Compute to 1 % instead of the paper's 10 % (slower)"))
+        self.precise.setToolTip(self.tr(
+            "Compute every volume to within 1 % instead of the papers' 10 %: for comparing "
+            "visits whose volumes lie close; takes several times longer"))
         lay.addWidget(self.side)
         lay.addSpacing(16)
         lay.addWidget(QLabel("H ="))

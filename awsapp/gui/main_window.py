@@ -22,7 +22,7 @@ view's layers (`row_panels`) and the language switch (`window_language`).
 
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QFrame,
     QGroupBox,
@@ -62,6 +62,7 @@ from .window_actions import WindowActions
 from .window_language import LanguageSwitch
 
 TYPING_PAUSE_MS = 700
+BLOCKS_W = 330  # the Graphics block and the tabs below it, at least
 """The 3-D view draws only once the keys have paused this long: a render takes the GUI
 thread (the only one that may touch VTK) for 0.1-1 s on a loaded laptop, and a key pressed
 meanwhile would wait for it."""
@@ -213,7 +214,11 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
         column.addWidget(graphics_box)
         column.addWidget(self.compare_tabs)
         column.addStretch(1)
-        blocks.setFixedWidth(330)
+        # every tab's name whole and in sight, in either language (issue 30: "Measured" was
+        # scrolled out of the bar, so the tab looked hidden until a file was imported)
+        self.compare_tabs.setUsesScrollButtons(False)
+        self.compare_tabs.tabBar().setElideMode(Qt.TextElideMode.ElideNone)
+        blocks.setFixedWidth(max(BLOCKS_W, self.compare_tabs.tabBar().sizeHint().width() + 4))
 
         view_frame = QFrame()
         view_frame.setFrameShape(QFrame.Shape.StyledPanel)

@@ -22,30 +22,46 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from awsapp.engine.inputs import MODES
+from awsapp.engine.inputs import ANGLE_FIELDS, MODES
 from awsapp.records.aws_file import MAX_NOTES
 from awsapp.records.dates import VISIT
 from awsapp.records.patient import ROM_FIELDS, Visit
 
 from .fields import DateEdit, FieldEdit, ResultLabel
-from .i18n import sheet_label
+from .i18n import number, sheet_label
 
 SHEET_ROWS = 6
-NUMBER_W, DATE_W, ANGLE_W, MODE_W, RESULT_W, PCT_W, NOTES_W = 58, 100, 50, 78, 300, 96, 170
+NUMBER_W, DATE_W, ANGLE_W, MODE_W, RESULT_W, PCT_W, NOTES_W = 58, 100, 54, 78, 300, 96, 170
 SPACING = 4
 HINTS = {
-    "flexion": QT_TRANSLATE_NOOP("RomTable", "Flexion (forward elevation), degrees"),
-    "retroflexion": QT_TRANSLATE_NOOP("RomTable",
-                                      "Retroflexion (extension behind the body), degrees"),
-    "abduction": QT_TRANSLATE_NOOP("RomTable", "Abduction (sideways elevation), degrees"),
-    "adduction": QT_TRANSLATE_NOOP("RomTable", "Adduction (across the body), degrees"),
-    "external_rotation": QT_TRANSLATE_NOOP("RomTable", "External rotation, degrees"),
-    "internal_rotation": QT_TRANSLATE_NOOP("RomTable", "Internal rotation, degrees"),
-    "elbow_flexion": QT_TRANSLATE_NOOP("RomTable",
-                                       "Elbow flexion, degrees (optional; empty = healthy 150°)"),
+    "flexion": QT_TRANSLATE_NOOP(
+        "RomTable", "Flexion: how far the straight arm lifts forwards and up from hanging at "
+        "the side. Degrees, {lo} to {hi}."),
+    "retroflexion": QT_TRANSLATE_NOOP(
+        "RomTable", "Extension (retroflexion): how far the straight arm swings backwards "
+        "behind the body. Degrees, {lo} to {hi}."),
+    "abduction": QT_TRANSLATE_NOOP(
+        "RomTable", "Abduction: how far the straight arm lifts sideways and up. Degrees, "
+        "{lo} to {hi}."),
+    "adduction": QT_TRANSLATE_NOOP(
+        "RomTable", "Adduction: how far the arm crosses in front of the body towards the "
+        "other side. Degrees, {lo} to {hi}."),
+    "external_rotation": QT_TRANSLATE_NOOP(
+        "RomTable", "External rotation: how far the upper arm turns outwards about its own "
+        "length (the bent forearm moves away from the belly). Degrees, {lo} to {hi}."),
+    "internal_rotation": QT_TRANSLATE_NOOP(
+        "RomTable", "Internal rotation: how far the upper arm turns inwards about its own "
+        "length (the bent forearm moves towards the belly). Degrees, {lo} to {hi}."),
+    "elbow_flexion": QT_TRANSLATE_NOOP(
+        "RomTable", "Elbow flexion: how far the elbow bends. Degrees, {lo} to {hi}; may stay "
+        "empty for a healthy elbow (150°)."),
     "elbow_extension": QT_TRANSLATE_NOOP(
-        "RomTable", "Elbow extension, degrees (optional; empty = 0°, negative = deficit)"),
+        "RomTable", "Elbow extension: how straight the elbow gets; 0° is straight, below 0 "
+        "when it cannot straighten (-20° is 20° short). Degrees, {lo} to {hi}; may stay "
+        "empty (0°)."),
 }
+"""A cell's tooltip in a therapist's words: what is measured, the unit, and the range the
+field takes (the engine's, `engine.inputs.ANGLE_FIELDS`: beyond it the field turns red)."""
 PLACEHOLDERS = {"elbow_flexion": "150", "elbow_extension": "0"}
 MODE_TEXT = {"active": QT_TRANSLATE_NOOP("RomTable", "active"),
              "passive": QT_TRANSLATE_NOOP("RomTable", "passive")}
@@ -54,11 +70,15 @@ MODE_TEXT = {"active": QT_TRANSLATE_NOOP("RomTable", "active"),
 
 def hint(name: str) -> str:
     """What to type into a cell, in the interface language."""
-    return QCoreApplication.translate("RomTable", HINTS[name])
+    _label, largest, smallest = ANGLE_FIELDS[name]
+    return QCoreApplication.translate("RomTable", HINTS[name]).format(
+        lo=f"{number(smallest, 'g')}°", hi=f"{number(largest, 'g')}°")
 
 
 def mode_tip() -> str:
-    return QCoreApplication.translate("RomTable", "Active or passive range of motion")
+    return QCoreApplication.translate(
+        "RomTable", "Active: the patient moved the arm alone; passive: you moved it for the "
+        "patient")
 
 
 class RomRow(QWidget):
