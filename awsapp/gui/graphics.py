@@ -388,7 +388,8 @@ class ViewPanel(QWidget):
         from awsapp.envelope.scene import legend_entries
 
         self.drawn_labels = [lay.label for lay in scene.layers]
-        self.legend.setText(legend_html(legend_entries(scene, built)))
+        self.legend.setText(legend_html(legend_entries(scene, built)) if scene.layers else
+                            html.escape(self.tr("Type a visit to see its workspace")))
 
     @_notes_idle
     def _on_failed(self, _key, message: str) -> None:

@@ -24,6 +24,9 @@ AFTER_DRAWING = ("compare", "train", "rsa")
 """Lanes held while the 3-D view is being drawn: with Mesa's software renderer a render
 needs both cores, and with these workers beside it a render of the demo took 53-126 ms
 instead of 32 (docs/speed.md, "Typing without hitches"). Their answers come a render later."""
+EMPTY_VIEW_HEIGHT_CM = 170.0
+"""The body a view without a workspace shows until H is typed (a new patient), so the view
+never looks broken: an illustration only, no figure is computed at it."""
 
 
 class RowPanels:
@@ -196,7 +199,10 @@ class RowPanels:
                 label = self.tr("{0} (out of date)").format(label)
             layers.append({"key": key, "label": label, "outcome": outcome,
                            "measured": self._measured_points(key, outcome)})
-        self.view.show_layers(layers, self.controls.options(), self.arm.height_number(),
+        height = self.arm.height_number()
+        if height is None and not layers:
+            height = EMPTY_VIEW_HEIGHT_CM
+        self.view.show_layers(layers, self.controls.options(), height,
                               self.arm.side_value(), targets_key=self.comparison.keys()[0])
 
     def _hold_for_drawing(self, view_idle: bool) -> None:

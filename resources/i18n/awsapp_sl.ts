@@ -63,8 +63,8 @@
         <translation>Prizadeta rama; vrstica zdrave roke je druga roka</translation>
     </message>
     <message>
-        <source>Body height H in cm (segment lengths follow from it, Winter)</source>
-        <translation>Telesna višina H v cm (iz nje sledijo dolžine segmentov, Winter)</translation>
+        <source>Body height H: the patient&apos;s standing height, in cm, {lo} to {hi}; the lengths of the upper arm and forearm follow from it (Winter&apos;s proportions)</source>
+        <translation>Telesna višina H: višina stoječega pacienta v cm, od {lo} do {hi}; iz nje sledita dolžini nadlahti in podlahti (Winterjeva razmerja)</translation>
     </message>
     <message>
         <source>healthy arm (Vh)</source>
@@ -99,8 +99,8 @@
         <translation>Natančno (ν = 1 %)</translation>
     </message>
     <message>
-        <source>Compute to 1 % instead of the paper&apos;s 10 % (slower)</source>
-        <translation>Izračun na 1 % namesto 10 % iz članka (počasneje)</translation>
+        <source>Compute every volume to within 1 % instead of the papers&apos; 10 %: for comparing visits whose volumes lie close; takes several times longer</source>
+        <translation>Vsako prostornino izračuna na 1 % natančno namesto na 10 % iz člankov: za primerjavo obiskov s podobno prostornino; traja nekajkrat dlje</translation>
     </message>
     <message>
         <source>Model:</source>
@@ -699,6 +699,10 @@
     <message>
         <source>Birth date, e.g. 12.3.1968</source>
         <translation>Datum rojstva, npr. 12.3.1968</translation>
+    </message>
+    <message>
+        <source>The patient&apos;s number in the clinic&apos;s register, as on the sheet; two patients with the same name are told apart by it</source>
+        <translation>Pacientova številka v registru ustanove, kot na listu; po njej ločimo dva pacienta z enakim imenom</translation>
     </message>
     <message>
         <source>Diagnosis</source>
@@ -1446,38 +1450,6 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
 <context>
     <name>RomTable</name>
     <message>
-        <source>Flexion (forward elevation), degrees</source>
-        <translation>Fleksija (antefleksija, dvig naprej), stopinje</translation>
-    </message>
-    <message>
-        <source>Retroflexion (extension behind the body), degrees</source>
-        <translation>Retrofleksija (ekstenzija nazaj za telo), stopinje</translation>
-    </message>
-    <message>
-        <source>Abduction (sideways elevation), degrees</source>
-        <translation>Abdukcija (dvig vstran), stopinje</translation>
-    </message>
-    <message>
-        <source>Adduction (across the body), degrees</source>
-        <translation>Addukcija (čez telo), stopinje</translation>
-    </message>
-    <message>
-        <source>External rotation, degrees</source>
-        <translation>Zunanja rotacija, stopinje</translation>
-    </message>
-    <message>
-        <source>Internal rotation, degrees</source>
-        <translation>Notranja rotacija, stopinje</translation>
-    </message>
-    <message>
-        <source>Elbow flexion, degrees (optional; empty = healthy 150°)</source>
-        <translation>Fleksija komolca, stopinje (neobvezno; prazno = zdravih 150°)</translation>
-    </message>
-    <message>
-        <source>Elbow extension, degrees (optional; empty = 0°, negative = deficit)</source>
-        <translation>Ekstenzija komolca, stopinje (neobvezno; prazno = 0°, negativno = primanjkljaj)</translation>
-    </message>
-    <message>
         <source>active</source>
         <translation>aktivni</translation>
     </message>
@@ -1486,8 +1458,40 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
         <translation>pasivni</translation>
     </message>
     <message>
-        <source>Active or passive range of motion</source>
-        <translation>Aktivni ali pasivni obseg gibljivosti</translation>
+        <source>Flexion: how far the straight arm lifts forwards and up from hanging at the side. Degrees, {lo} to {hi}.</source>
+        <translation>Fleksija: kako visoko se iztegnjena roka dvigne naprej in navzgor iz položaja ob telesu. Stopinje, od {lo} do {hi}.</translation>
+    </message>
+    <message>
+        <source>Extension (retroflexion): how far the straight arm swings backwards behind the body. Degrees, {lo} to {hi}.</source>
+        <translation>Ekstenzija (retrofleksija): kako daleč iztegnjena roka zaniha nazaj za telo. Stopinje, od {lo} do {hi}.</translation>
+    </message>
+    <message>
+        <source>Abduction: how far the straight arm lifts sideways and up. Degrees, {lo} to {hi}.</source>
+        <translation>Abdukcija: kako visoko se iztegnjena roka dvigne vstran in navzgor. Stopinje, od {lo} do {hi}.</translation>
+    </message>
+    <message>
+        <source>Adduction: how far the arm crosses in front of the body towards the other side. Degrees, {lo} to {hi}.</source>
+        <translation>Addukcija: kako daleč gre roka pred telesom proti drugi strani. Stopinje, od {lo} do {hi}.</translation>
+    </message>
+    <message>
+        <source>External rotation: how far the upper arm turns outwards about its own length (the bent forearm moves away from the belly). Degrees, {lo} to {hi}.</source>
+        <translation>Zunanja rotacija: kako daleč se nadlaket zavrti navzven okoli svoje osi (pokrčena podlaket se odmakne od trebuha). Stopinje, od {lo} do {hi}.</translation>
+    </message>
+    <message>
+        <source>Internal rotation: how far the upper arm turns inwards about its own length (the bent forearm moves towards the belly). Degrees, {lo} to {hi}.</source>
+        <translation>Notranja rotacija: kako daleč se nadlaket zavrti navznoter okoli svoje osi (pokrčena podlaket se približa trebuhu). Stopinje, od {lo} do {hi}.</translation>
+    </message>
+    <message>
+        <source>Elbow flexion: how far the elbow bends. Degrees, {lo} to {hi}; may stay empty for a healthy elbow (150°).</source>
+        <translation>Fleksija komolca: kako močno se komolec upogne. Stopinje, od {lo} do {hi}; pri zdravem komolcu lahko ostane prazno (150°).</translation>
+    </message>
+    <message>
+        <source>Elbow extension: how straight the elbow gets; 0° is straight, below 0 when it cannot straighten (-20° is 20° short). Degrees, {lo} to {hi}; may stay empty (0°).</source>
+        <translation>Ekstenzija komolca: kako iztegnjen je komolec; 0° je iztegnjen, pod 0, ko se ne more iztegniti (-20° pomeni 20° premalo). Stopinje, od {lo} do {hi}; lahko ostane prazno (0°).</translation>
+    </message>
+    <message>
+        <source>Active: the patient moved the arm alone; passive: you moved it for the patient</source>
+        <translation>Aktivno: pacient je roko premaknil sam; pasivno: roko ste premaknili vi</translation>
     </message>
     <message>
         <source>Date</source>
@@ -1614,6 +1618,14 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
     <message>
         <source>{0}  (from cache)</source>
         <translation>{0}  (iz predpomnilnika)</translation>
+    </message>
+    <message>
+        <source>Estimate by the papers&apos; procedure (5° steps, ν = 10 %), shown while the converged volume is computed; it replaces this figure when it comes</source>
+        <translation>Ocena po postopku iz člankov (koraki po 5°, ν = 10 %), prikazana med izračunom konvergirane prostornine; ta jo zamenja, ko je izračunana</translation>
+    </message>
+    <message>
+        <source>{0}: estimate, computing the converged volume …</source>
+        <translation>{0}: ocena, računam konvergirano prostornino …</translation>
     </message>
     <message>
         <source>Vn: not computed</source>
@@ -1956,6 +1968,10 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
     <message>
         <source>{row} cannot reach</source>
         <translation>{row} ne doseže</translation>
+    </message>
+    <message>
+        <source>Type a visit to see its workspace</source>
+        <translation>Vpišite obisk, da vidite njegov delovni prostor</translation>
     </message>
     <message>
         <source>The figure could not be drawn: {0}</source>

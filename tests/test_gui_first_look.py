@@ -1,7 +1,8 @@
-"""Issue 30: at the default window size every label, button and tab of the window shows
+"""Issue 30, a first look at the window. At the default window size every label, button and tab of the window shows
 its whole text, in English and in Slovenian (the Measured tab was scrolled out of its bar,
 the elbow's heading was cut), and nothing lies beyond the window's edge. Each tab below
-Graphics is opened in turn, so its labels are visible when they are measured."""
+Graphics is opened in turn, so its labels are visible when they are measured. A new
+patient's view shows the body and says what to do instead of an empty scene."""
 
 from __future__ import annotations
 
@@ -71,6 +72,13 @@ def test_no_text_of_the_window_is_cut_at_its_default_size(qtbot, lang):
         qtbot.wait(100)  # the layout's turn, posted when the text came
         assert window.compare_tabs.tabText(3) == ("Measured" if lang == "en" else "Izmerjeno")
         assert _cut(window) == []
+        window.new_patient()  # File ▸ New: no height, no visit yet
+        qtbot.waitUntil(lambda: window.view.is_idle() and any(
+            name.startswith("body-") for name in window.view.plotter.actors), timeout=WAIT_MS)
+        assert window.arm.height.text() == "" and window.view.drawn_labels == []
+        assert window.view.legend.text() == {
+            "en": "Type a visit to see its workspace",
+            "sl": "Vpišite obisk, da vidite njegov delovni prostor"}[lang]
         close_window(window)
     finally:
         i18n.install("en")
