@@ -50,8 +50,8 @@ GOALS = {"typing_worst_gap_s": 0.1, "invalid_cell_feedback_s": 0.1, "preview_war
 """Seconds: the longest the GUI thread may be away while a visit is typed; from Tab on a
 wrong value to the window free again (red, the reason, the focus on); from Print to the
 preview when the rows' results are at hand; from the last key of a shoulder-complex row to
-its first ("≈") figure (300 ms of it is the pause the window waits for); sorting and filtering the cohort window's
-10 000 visits until the table is repainted."""
+its first ("≈") figure (300 ms of it is the pause the window waits for); sorting and
+filtering the cohort window's 10 000 visits until the table is repainted."""
 WRONG_VALUES = (("flexion", "190"), ("abduction", "abc"), ("adduction", "-5"),
                 ("internal_rotation", "200"))
 COHORT_ROWS = 10_000

@@ -10,8 +10,14 @@ from awsapp.engine.training import estimate_settings
 from awsapp.engine.workspace import compute
 from awsapp.gui.fields import ResultLabel
 from awsapp.gui.i18n import localized
-from tests.gui_support import WAIT_MS, close_window, fresh_row, make_window, sheet_fields, \
-    type_row
+from tests.gui_support import (
+    WAIT_MS,
+    close_window,
+    fresh_row,
+    make_window,
+    sheet_fields,
+    type_row,
+)
 
 
 def _recorded(cell: ResultLabel) -> list[tuple[str, str]]:

@@ -1,8 +1,9 @@
-"""Issue 30, a first look at the window. At the default window size every label, button and tab of the window shows
-its whole text, in English and in Slovenian (the Measured tab was scrolled out of its bar,
-the elbow's heading was cut), and nothing lies beyond the window's edge. Each tab below
-Graphics is opened in turn, so its labels are visible when they are measured. A new
-patient's view shows the body and says what to do instead of an empty scene."""
+"""Issue 30, a first look at the window. At the default window size every label, button
+and tab of the window shows its whole text, in English and in Slovenian (the Measured tab
+was scrolled out of its bar, the elbow's heading was cut), and nothing lies beyond the
+window's edge. Each tab below Graphics is opened in turn, so its labels are visible when
+they are measured. A new patient's view shows the body and says what to do instead of an
+empty scene."""
 
 from __future__ import annotations
 
