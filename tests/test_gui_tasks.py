@@ -67,8 +67,8 @@ def test_progress_and_failure_reach_the_gui_thread_tagged_with_their_key(qtbot):
 
 def test_shutdown_cancels_every_lane_and_waits_for_its_threads(qtbot):
     runner = TaskRunner()
-    assert set(WINDOW_LANES) == {"rows", "normal", "compare", "train", "rsa", "sync",
-                                 "measured"}
+    assert set(WINDOW_LANES) == {"rows", "estimate", "normal", "compare", "train", "rsa",
+                                 "sync", "measured"}
     started = {name: threading.Event() for name in WINDOW_LANES}
     stopped = []
 

@@ -1,7 +1,8 @@
-"""The work done off the GUI thread for one sheet row: first the volume by the papers' own
-procedure (a partial answer, `RowEstimate`, shown marked "≈"), then the converged compute
-and its envelope; then, apart so the row's result is not held back by it, its relative
-surface area (RSA).
+"""The work done off the GUI thread for one sheet row: the volume by the papers' own
+procedure (`estimate_row`, shown marked "≈"), in a lane of its own so that every row's
+estimate comes before any row's converged volume (a model switch recomputes them all);
+the converged compute and its envelope; then, apart so the row's result is not held back
+by it, its relative surface area (RSA).
 
 `compute_row` is a plain task function for `tasks.TaskRunner`: it gets the task state and
 returns a `RowOutcome` of arrays and meshes (no widgets, no rendering). The envelope mesh is
@@ -48,16 +49,19 @@ class RowEstimate:
     result: WorkspaceResult  # by the papers' procedure
 
 
+def estimate_row(state, key: str, inputs: ArmInputs, settings: Settings
+                 ) -> RowEstimate | None:
+    """Task: the row's first estimate, None when its converged result is cached."""
+    rough = first_estimate(inputs, settings, cancel=state.cancel_event)
+    return None if rough is None else RowEstimate(key, inputs, settings, rough)
+
+
 def compute_row(state, key: str, inputs: ArmInputs, settings: Settings, mirror: bool
                 ) -> RowOutcome:
     """Compute one row's workspace; `mirror` puts the healthy arm onto the involved side.
-    A first estimate goes ahead as a partial answer unless the result is cached. Settings
-    over the memory budget are refused before anything large is allocated (the check
-    loads the engine's kernels, so it runs here, never on the GUI thread)."""
+    Settings over the memory budget are refused before anything large is allocated (the
+    check loads the engine's kernels, so it runs here, never on the GUI thread)."""
     try:
-        rough = first_estimate(inputs, settings, cancel=state.cancel_event)
-        if rough is not None:
-            state.set_partial(RowEstimate(key, inputs, settings, rough))
         result = workspace(inputs, settings, progress=lambda f: state.set_progress(0.9 * f),
                            cancel=state.cancel_event)
     except MemoryBudgetError as exc:

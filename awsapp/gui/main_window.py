@@ -120,7 +120,8 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
         self._training_for = None  # the RowOutcome whose training gains are shown or coming
         self._build_form(view)
         self.results = RowResults(self.table, self._context, self.runner,
-                                  self.tasks.lane("normal"), Settings(), self)
+                                  self.tasks.lane("normal"), self.tasks.lane("estimate"),
+                                  Settings(), self)
         self._build_actions()
         self._build_status()
         self._connect()

@@ -27,7 +27,7 @@ from awsapp.engine.volume import has_girdle
 from awsapp.records.patient import ROM_FIELDS
 
 from .i18n import field_messages, localized, number, sheet_label
-from .jobs import RowEstimate, RowOutcome, compute_row
+from .jobs import RowEstimate, RowOutcome, compute_row, estimate_row
 from .rom_table import RomRow, RomTable
 from .tasks import Lane
 
@@ -56,7 +56,8 @@ class RowResults(QObject):
     normal_text = Signal(str)  # the normal arm's volume, or why there is none yet
 
     def __init__(self, table: RomTable, context: Callable[[], dict], runner: Lane,
-                 normal_runner: Lane, settings: Settings | None = None, parent=None):
+                 normal_runner: Lane, estimator: Lane, settings: Settings | None = None,
+                 parent=None):
         super().__init__(parent)
         self.table = table
         self._context = context  # height_cm, side (and segments) as typed in the header
@@ -67,12 +68,12 @@ class RowResults(QObject):
         self._timers: dict[str, QTimer] = {}
         self.reference = "healthy"
         self.normal_runner = normal_runner
+        self.estimator = estimator  # the first estimates, ahead of the converged volumes
         table.row_edited.connect(self.row_edited)
-        runner.partial.connect(self._on_estimate)
+        estimator.finished.connect(self._on_estimate)
         runner.finished.connect(self._on_finished)
         runner.failed.connect(self._on_failed)
         runner.refused.connect(self._on_refused)
-        self.normal_runner.partial.connect(lambda _key, estimate: self._normal_estimate(estimate))
         self.normal_runner.finished.connect(lambda _key, outcome: self._normal_finished(outcome))
         self.normal_runner.failed.connect(lambda _key, message: self._normal_failed(message))
         self.normal_runner.refused.connect(lambda _key, message: self._normal_refused(message))
@@ -135,6 +136,7 @@ class RowResults(QObject):
                 self.changed.emit(NORMAL_KEY)
             return
         self.normal_runner.cancel(NORMAL_KEY)
+        self.estimator.cancel(NORMAL_KEY)
         was_current = NORMAL_KEY in self._current
         self._current.discard(NORMAL_KEY)
         if inputs is None:
@@ -142,6 +144,7 @@ class RowResults(QObject):
             self.normal_text.emit(self.tr("Vn: needs a valid height"))
         else:
             self.normal_text.emit(self.tr("Vn: computing …"))
+            self.estimator.start(NORMAL_KEY, estimate_row, NORMAL_KEY, inputs, self.settings)
             self.normal_runner.start(NORMAL_KEY, compute_row, NORMAL_KEY, inputs, self.settings,
                                      False)
         if was_current:
@@ -153,10 +156,11 @@ class RowResults(QObject):
         for key in list(self._timers):
             self._timers[key].stop()
         for row in self.table.rows():
-            self.runner.cancel(row.key)
+            self._cancel(row.key)
             row.result.clear_result()
             row.percent.clear_result()
         self.normal_runner.cancel(NORMAL_KEY)
+        self.estimator.cancel_all()
         self._outcomes.clear()
         self._current.clear()
 
@@ -167,13 +171,13 @@ class RowResults(QObject):
         if inputs is not None and old is not None and old.inputs == inputs \
                 and old.settings == self.settings:
             self._timer(key).stop()
-            self.runner.cancel(key)
+            self._cancel(key)
             self._validate(row)  # clears the messages of the edit that was undone
             self._show_current(row, old)
             return
         was_current = key in self._current
         self._current.discard(key)
-        self.runner.cancel(key)
+        self._cancel(key)
         row.result.mark_stale()
         self._validate(row)  # messages over the stale result where the row is wrong
         if inputs is None:
@@ -213,7 +217,13 @@ class RowResults(QObject):
     def _launch(self, row: RomRow, inputs) -> None:
         if row.result.state != row.result.STALE:
             row.result.show_note(self.tr("computing …"))
+        self.estimator.start(row.key, estimate_row, row.key, inputs, self.settings)
         self.runner.start(row.key, compute_row, row.key, inputs, self.settings, row.healthy)
+
+    def _cancel(self, key: str) -> None:
+        """A row's computations are no longer wanted: its estimate and its converged one."""
+        self.estimator.cancel(key)
+        self.runner.cancel(key)
 
     # --- validation -------------------------------------------------------------------
     def _validate(self, row: RomRow, show: bool = True):
@@ -273,9 +283,15 @@ class RowResults(QObject):
                           else text)
         self.result_ready.emit(key, outcome)
 
-    def _on_estimate(self, key, estimate: RowEstimate) -> None:
+    def _on_estimate(self, key, estimate: RowEstimate | None) -> None:
         """The papers' figure, marked "≈", while the converged one is computed; nothing else
-        (%, comparison, figure) takes it, they wait for the converged result."""
+        (%, comparison, figure) takes it, they wait for the converged result. None: the
+        converged result was at hand."""
+        if estimate is None or key in self._current:
+            return  # the converged result came first
+        if key == NORMAL_KEY:
+            self._normal_estimate(estimate)
+            return
         row = self.table.row(key)
         inputs, _ = self._validate(row, show=False)
         if inputs != estimate.inputs or estimate.settings != self.settings:
@@ -353,6 +369,7 @@ class RowResults(QObject):
         if self.normal_runner.is_running(NORMAL_KEY):
             self.normal_runner.cancel(NORMAL_KEY)
             self.normal_text.emit(self.tr("Vn: cancelled (F5 computes again)"))
+        self.estimator.cancel_all()
         for key in self.runner.running_keys():
             self.runner.cancel(key)
             row = self.table.row(key)

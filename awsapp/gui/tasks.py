@@ -272,10 +272,11 @@ class Lane(QObject):
             self._idle_check()
 
 
-WINDOW_LANES = {"rows": 2, "normal": 1, "compare": 1, "train": 1, "rsa": 1, "sync": 1,
-                "measured": 1}
-"""The window's kinds of work and their threads: two rows at once (two cores), one task at
-a time for everything else (each is started again whenever its input changes; one
+WINDOW_LANES = {"rows": 2, "estimate": 1, "normal": 1, "compare": 1, "train": 1, "rsa": 1,
+                "sync": 1, "measured": 1}
+"""The window's kinds of work and their threads: two rows at once (two cores), the rows'
+first estimates one at a time beside them (tens of ms each), one task at a time for
+everything else (each is started again whenever its input changes; one
 synchronisation with the clinic at a time)."""
 
 
