@@ -29,7 +29,9 @@ def first_estimate(inputs: ArmInputs, settings: Settings, cancel=None,
     if rough == settings or (cache is not None and cache.get(
             result_key(inputs.to_dict(), settings.to_dict())) is not None):
         return None
-    return compute(inputs, rough, cancel=cancel, cache=cache)
+    # on the calling thread (threads=1): in the engine's shared pool its chunks would queue
+    # behind those of the converged computations already running (a model switch: 20 s)
+    return compute(inputs, rough, cancel=cancel, cache=cache, threads=1)
 
 
 def workspace(inputs: ArmInputs, settings: Settings, progress=None, cancel=None,

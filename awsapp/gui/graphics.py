@@ -52,6 +52,8 @@ POSE_TEXT = {"arm down": QT_TRANSLATE_NOOP("GraphicsControls", "arm down"),
 
 VIEW_ZOOM = 1.3
 """The interactive view starts closer than a fit of the bounding box (see set_view)."""
+EMPTY_VIEW_ZOOM = 0.8
+"""A view with only the body (a new patient) shows all of it, head to hips."""
 VIEW_PEELS = 0
 """The window's envelopes use blended order-independent translucency with their back faces
 culled (Scene.peels = 0): one pass instead of depth peeling's ten, which held the GUI thread
@@ -363,7 +365,8 @@ class ViewPanel(QWidget):
         from awsapp.envelope import scene as envelope_scene
 
         envelope_scene.populate(self.plotter, scene, built)
-        envelope_scene.set_view(self.plotter, self._view, self._side, zoom=VIEW_ZOOM)
+        envelope_scene.set_view(self.plotter, self._view, self._side,
+                                zoom=VIEW_ZOOM if scene.layers else EMPTY_VIEW_ZOOM)
         self._shown = (scene, built)
         self._show_legend(scene, built)
         self._wanted = None
