@@ -294,7 +294,8 @@ class RowResults(QObject):
             return
         row = self.table.row(key)
         inputs, _ = self._validate(row, show=False)
-        if inputs != estimate.inputs or estimate.settings != self.settings:
+        if inputs != estimate.inputs or estimate.settings != self.settings \
+                or row.result.state == row.result.ERROR:  # refused: the reason stays
             return
         res = estimate.result
         row.result.show_estimate("≈ " + localized(res.sheet_text(key)), self.tr(
