@@ -35,6 +35,8 @@ def _recorded(cell: ResultLabel) -> list[tuple[str, str]]:
 
 def test_the_estimate_is_shown_first_then_the_converged_volume_replaces_it(qtbot):
     window = make_window(qtbot)
+    # the normal arm first: both methods' kernels are loaded, so neither figure waits on that
+    qtbot.waitUntil(lambda: window.results.is_current("Vn"), timeout=WAIT_MS)
     row = window.table.visits[0]
     values = fresh_row((104, 38, 92, 12, 41, 47))
     shown = _recorded(row.result)
