@@ -52,6 +52,8 @@ POSE_TEXT = {"arm down": QT_TRANSLATE_NOOP("GraphicsControls", "arm down"),
 
 VIEW_ZOOM = 1.3
 """The interactive view starts closer than a fit of the bounding box (see set_view)."""
+EMPTY_VIEW_ZOOM = 0.8
+"""A view with only the body (a new patient) shows all of it, head to hips."""
 VIEW_PEELS = 0
 """The window's envelopes use blended order-independent translucency with their back faces
 culled (Scene.peels = 0): one pass instead of depth peeling's ten, which held the GUI thread
@@ -130,8 +132,10 @@ class GraphicsControls(QWidget):
 
         views = QGridLayout()
         views.setSpacing(4)
+        self.view_buttons: list[QPushButton] = []
         for i, (name, text) in enumerate(VIEWS.items()):
             button = QPushButton(self.tr(text), objectName=f"view_{name}")
+            self.view_buttons.append(button)
             button.clicked.connect(lambda _=False, n=name: self.view_requested.emit(n))
             views.addWidget(button, i // 3, i % 3)
         form.addRow(self.tr("View:"), views)
@@ -149,6 +153,12 @@ class GraphicsControls(QWidget):
                 box.clicked.connect(lambda *_: self.rows_picked.emit())
                 self.row_boxes[key] = box
             self._rows_grid.addWidget(box, i // 4, i % 4)
+
+    def focus_chain(self) -> list[QWidget]:
+        """The block as it is read: the rows, Follow the sheet, the surface, what to add,
+        the views (issue 30: the rows' boxes came after the 3-D view)."""
+        return [*self.row_boxes.values(), self.follow, self.smoothed, self.raw, self.body,
+                self.points, self.targets, self.shoulder, self.pose, *self.view_buttons]
 
     def check_only(self, keys: set[str]) -> None:
         """Tick exactly these rows (one change signal for all)."""
@@ -355,7 +365,8 @@ class ViewPanel(QWidget):
         from awsapp.envelope import scene as envelope_scene
 
         envelope_scene.populate(self.plotter, scene, built)
-        envelope_scene.set_view(self.plotter, self._view, self._side, zoom=VIEW_ZOOM)
+        envelope_scene.set_view(self.plotter, self._view, self._side,
+                                zoom=VIEW_ZOOM if scene.layers else EMPTY_VIEW_ZOOM)
         self._shown = (scene, built)
         self._show_legend(scene, built)
         self._wanted = None
@@ -380,7 +391,8 @@ class ViewPanel(QWidget):
         from awsapp.envelope.scene import legend_entries
 
         self.drawn_labels = [lay.label for lay in scene.layers]
-        self.legend.setText(legend_html(legend_entries(scene, built)))
+        self.legend.setText(legend_html(legend_entries(scene, built)) if scene.layers else
+                            html.escape(self.tr("Type a visit to see its workspace")))
 
     @_notes_idle
     def _on_failed(self, _key, message: str) -> None:

@@ -1,5 +1,8 @@
-"""The work done off the GUI thread for one sheet row: engine compute and its envelope; then,
-apart so the row's result is not held back by it, its relative surface area (RSA).
+"""The work done off the GUI thread for one sheet row: the volume by the papers' own
+procedure (`estimate_row`, shown marked "≈"), in a lane of its own so that every row's
+estimate comes before any row's converged volume (a model switch recomputes them all);
+the converged compute and its envelope; then, apart so the row's result is not held back
+by it, its relative surface area (RSA).
 
 `compute_row` is a plain task function for `tasks.TaskRunner`: it gets the task state and
 returns a `RowOutcome` of arrays and meshes (no widgets, no rendering). The envelope mesh is
@@ -12,7 +15,7 @@ from dataclasses import dataclass
 
 from PySide6.QtCore import QCoreApplication
 
-from awsapp.analysis.row import surface, workspace
+from awsapp.analysis.row import first_estimate, surface, workspace
 from awsapp.engine.inputs import ArmInputs
 from awsapp.engine.settings import Settings
 from awsapp.engine.volume import MemoryBudgetError
@@ -33,6 +36,24 @@ class RowOutcome:
     shown: WorkspaceResult  # on the involved side: the healthy arm mirrored onto it
     mesh: object | None = None  # pyvista.PolyData: smoothed envelope of `shown`
     cubes: object | None = None  # pyvista.PolyData: its raw cubes
+
+
+@dataclass
+class RowEstimate:
+    """A row's first answer (`analysis.row.first_estimate`), for the settings it stands in
+    for: shown until the converged `RowOutcome` of the same inputs and settings comes."""
+
+    key: str
+    inputs: ArmInputs
+    settings: Settings  # the settings of the converged result that follows
+    result: WorkspaceResult  # by the papers' procedure
+
+
+def estimate_row(state, key: str, inputs: ArmInputs, settings: Settings
+                 ) -> RowEstimate | None:
+    """Task: the row's first estimate, None when its converged result is cached."""
+    rough = first_estimate(inputs, settings, cancel=state.cancel_event)
+    return None if rough is None else RowEstimate(key, inputs, settings, rough)
 
 
 def compute_row(state, key: str, inputs: ArmInputs, settings: Settings, mirror: bool

@@ -22,7 +22,7 @@ view's layers (`row_panels`) and the language switch (`window_language`).
 
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QFrame,
     QGroupBox,
@@ -63,6 +63,7 @@ from .window_actions import WindowActions
 from .window_language import LanguageSwitch
 
 TYPING_PAUSE_MS = 700
+BLOCKS_W = 330  # the Graphics block and the tabs below it, at least
 """The 3-D view draws only once the keys have paused this long: a render takes the GUI
 thread (the only one that may touch VTK) for 0.1-1 s on a loaded laptop, and a key pressed
 meanwhile would wait for it."""
@@ -120,7 +121,8 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
         self._training_for = None  # the RowOutcome whose training gains are shown or coming
         self._build_form(view)
         self.results = RowResults(self.table, self._context, self.runner,
-                                  self.tasks.lane("normal"), Settings(), self)
+                                  self.tasks.lane("normal"), self.tasks.lane("estimate"),
+                                  Settings(), self)
         self._build_actions()
         self._build_status()
         self._connect()
@@ -131,11 +133,14 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
             edit.installEventFilter(self._enter_moves_on)
 
     def _chain_tabs(self) -> None:
-        """Tab walks the sheet as it is read: the header, side and H, every row's cells,
-        then the rest of the sheet's line; Enter in a cell does the same (EnterMovesOn)."""
+        """Tab walks the window as the sheet is read: the header; side, H and the model
+        beside it (issue 30: it was skipped after H), which every row is computed with;
+        every row's cells; what % is of, Precise and Add row (rarely changed, so not
+        between H and the first visit); then the Graphics block, the tabs below it and the
+        view. Enter in a cell does the same (EnterMovesOn)."""
         line = self.arm.focus_chain()
-        chain = self.header.focus_chain() + line[:2] + self.table.focus_chain() + line[2:] \
-            + [self.add_row_button]
+        chain = self.header.focus_chain() + line[:3] + self.table.focus_chain() + line[3:] \
+            + [self.add_row_button] + self.controls.focus_chain() + [self.compare_tabs]
         for a, b in zip(chain, chain[1:], strict=False):
             QWidget.setTabOrder(a, b)
         if hasattr(self, "_enter_moves_on"):  # a row added later
@@ -211,7 +216,11 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
         column.addWidget(graphics_box)
         column.addWidget(self.compare_tabs)
         column.addStretch(1)
-        blocks.setFixedWidth(330)
+        # every tab's name whole and in sight, in either language (issue 30: "Measured" was
+        # scrolled out of the bar, so the tab looked hidden until a file was imported)
+        self.compare_tabs.setUsesScrollButtons(False)
+        self.compare_tabs.tabBar().setElideMode(Qt.TextElideMode.ElideNone)
+        blocks.setFixedWidth(max(BLOCKS_W, self.compare_tabs.tabBar().sizeHint().width() + 4))
 
         view_frame = QFrame()
         view_frame.setFrameShape(QFrame.Shape.StyledPanel)
