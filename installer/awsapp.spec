@@ -1,7 +1,7 @@
 # PyInstaller spec: the one-folder bundle dist/awsapp/ (run `bash installer/build.sh`).
 #
 # What PyInstaller cannot see by itself and this file adds:
-# - resources/ (fonts, schema, help, icons, screenshots, i18n translations), found through
+# - resources/ (fonts, schema, help, icons, i18n translations), found through
 #   awsapp.paths; Qt's own qt_sl.qm comes with PyInstaller's QtCore hook;
 # - the VTK extension modules that other VTK modules load from C++ (object factories for
 #   OpenGL rendering, text, interaction) and the Qt bridge pyvistaqt uses;
