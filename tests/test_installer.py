@@ -3,6 +3,7 @@ the desktop entry and (slow) the real PyInstaller bundle run with no Python arou
 
 import configparser
 import importlib.util
+import json
 import os
 import re
 import socket
@@ -197,16 +198,26 @@ def test_bundle_builds_installs_and_passes_its_selftest(tmp_path):
     assert (prefix / "share" / "icons" / "hicolor" / "256x256" / "apps" / "awsapp.png").is_file()
 
     before = sorted(p.relative_to(prefix) for p in prefix.rglob("*"))
-    for run in ("cold", "warm"):  # cold: numba compiles; warm: it loads its cache
-        proc = subprocess.run([str(program), "--selftest"], env=_bare_env(home), cwd=home,
-                              capture_output=True, text=True, timeout=900)
-        assert proc.returncode == 0, f"{run}: {proc.stderr[-3000:]}"
-        match = SUMMARY.match(proc.stdout.strip())
-        assert match, proc.stdout
-        assert match[1] == "bundle"
+    proc = subprocess.run([str(program), "--selftest"], env=_bare_env(home), cwd=home,
+                          capture_output=True, text=True, timeout=900)  # numba compiles
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    match = SUMMARY.match(proc.stdout.strip())
+    assert match, proc.stdout
+    assert match[1] == "bundle"
     # the installed folder stays as installed; numba's cache is in the user's cache folder
     assert sorted(p.relative_to(prefix) for p in prefix.rglob("*")) == before
-    assert list((home / ".cache" / "numba").rglob("sweep.*.nbi"))
+    kernels = home / ".cache" / "numba"
+    assert list(kernels.rglob("sweep.*.nbi"))
+    # a later start loads them: a computation in a new process writes nothing to the cache
+    cached = {p: p.stat().st_mtime_ns for p in kernels.rglob("*") if p.is_file()}
+    proc = subprocess.run([str(program), "compute", "--height", "180", "--side", "left",
+                           "--flexion", "65", "--retroflexion", "45", "--abduction", "80",
+                           "--adduction", "10", "--external-rotation", "25",
+                           "--internal-rotation", "55", "--json"], env=_bare_env(home),
+                          cwd=home, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert json.loads(proc.stdout)["volume_dm3"] == pytest.approx(float(match[2]), abs=0.05)
+    assert {p: p.stat().st_mtime_ns for p in kernels.rglob("*") if p.is_file()} == cached
 
     _check_what_the_bundle_records(prefix / "lib" / "awsapp", home)
     _gui_smoke_run(program, home)
@@ -224,8 +235,6 @@ def _check_what_the_bundle_records(installed: Path, home: Path) -> None:
     """The manifest lists exactly the bundle's files and the build's versions, which
     `--version --verbose` prints; every bundled distribution has its licence text; the
     SBOM is there; and what the spec leaves out is out."""
-    import json
-
     from awsapp import licences
 
     data = json.loads((installed / "_internal" / "resources" / "build.json").read_text())
@@ -356,8 +365,6 @@ def _upgrade_keeps_every_patient(tmp_path: Path, unpacked: Path) -> None:
     What this does not prove: that an old *bundle* (its frozen libraries) wrote the file,
     since no earlier release is tagged yet; tag this one and the next release can install
     the real previous bundle instead of the source."""
-    import json
-
     from awsapp.records import aws_file, schema
 
     commit, old_schema = _commit_before_the_last_schema_change()
