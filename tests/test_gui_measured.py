@@ -73,6 +73,32 @@ def test_a_file_that_cannot_be_placed_is_refused(qtbot, window, monkeypatch, tmp
     assert window.table.row("V2").measured is None and window.measured.values() == {}
 
 
+def test_the_dialogs_vertical_axis_and_heading_reach_the_import(qtbot, window, monkeypatch,
+                                                                tmp_path):
+    """What the therapist types under Vertical axis and Subject faces is used: a heading
+    that is not a number is refused by name (it used to be dropped, and the file placed by
+    the frame found in it)."""
+    window.load_patient(demo_patient())
+    qtbot.waitUntil(lambda: window.results.outcome("V1") is not None, timeout=WAIT_MS)
+    outcome = window.results.outcome("V1")
+    path = tmp_path / "reach.csv"
+    np.savetxt(path, fk_points(outcome.inputs, outcome.settings, n=300), delimiter=",",
+               header="x_cm,y_cm,z_cm", comments="")
+
+    def typed(dialog):
+        dialog.row.setCurrentText("V1")
+        dialog.path.setText(str(path))
+        dialog.up.setText("+Z")
+        dialog.heading.setText("north")
+        return ImportDialog.DialogCode.Accepted
+
+    monkeypatch.setattr(ImportDialog, "exec", typed)
+    window.act_import_measured.trigger()
+    qtbot.waitUntil(lambda: "heading: give degrees, not 'north'" in window.measured.note.text(),
+                    timeout=WAIT_MS)
+    assert window.table.row("V1").measured is None
+
+
 def test_without_a_computed_row_it_asks_for_one_first(qtbot, window, monkeypatch):
     opened = []
     monkeypatch.setattr(ImportDialog, "exec", lambda self: opened.append(self) or 0)

@@ -70,12 +70,13 @@ class RowPanels:
         if dialog.exec() != ImportDialog.DialogCode.Accepted:
             return
         key, path, wrist, shoulder, offset = dialog.choice()
+        up, heading = dialog.frame_choice()
         if not path:
             return
         # its own key: an edit of the row meanwhile cancels the row's figures, not the import
         self.tasks.lane("measured").start(IMPORT_PREFIX + key, import_measured,
                                           self.results.outcome(key), path, wrist, shoulder,
-                                          offset)
+                                          offset, up, heading)
 
     def _update_measured(self, key: str) -> None:
         outcome = self.results.outcome(key)
