@@ -78,3 +78,19 @@ def test_every_kernel_is_cached_in_the_folder_of_its_sources():
     folder = kernel_cache.cache_folder()
     for kernel, _signature, _weight in KERNELS:
         assert Path(kernel._cache._cache_path).is_relative_to(folder), kernel
+
+
+def test_read_only_points_compile_nothing_more():
+    """A recording's points may arrive read-only (a reader's buffer); numba would compile a
+    read-only array as a second type of the whole exact test (about 12 s of one core) on
+    the therapist's machine. The callers hand the kernels a writable copy instead."""
+    from awsapp.measured.compare import inside
+
+    prepare()
+    result = compute(arm("W_L1", side="left"), Settings(resolution_deg=12.0, max_level=1),
+                     cache=None)
+    points = np.zeros((10, 3))
+    points.setflags(write=False)
+    assert inside(result, points).shape == (10,)
+    for kernel, signature, _ in KERNELS:
+        assert kernel.signatures == [signature], kernel

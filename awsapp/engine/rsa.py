@@ -136,7 +136,8 @@ def _reached(inputs: ArmInputs, settings: Settings, pts: np.ndarray) -> np.ndarr
         return occupancy_reached(compute(inputs, settings).occupancy, pts)
     left = pts * np.array([-1.0, 1.0, 1.0]) if inputs.side == "right" else pts
     out = np.zeros(len(left), dtype=np.uint8)
-    reachable_points(parameter_vector(inputs, settings), np.ascontiguousarray(left), out)
+    reachable_points(parameter_vector(inputs, settings), np.require(left, np.float64, ['C', 'W']),
+                     out)  # writable: a read-only array would be a second compile
     return out.astype(bool)
 
 

@@ -168,5 +168,6 @@ def reachable_targets(inputs: ArmInputs, settings: Settings | None = None,
     if inputs.side == "right":
         pts = pts * np.array([-1.0, 1.0, 1.0])
     hits = np.zeros(len(pts), dtype=np.uint8)  # the type the volume calls it with: one compile
-    reachable_points(parameter_vector(inputs, settings), np.ascontiguousarray(pts), hits)
+    reachable_points(parameter_vector(inputs, settings), np.require(pts, np.float64, ['C', 'W']),
+                     hits)
     return {n: bool(h) for n, h in zip(names, hits, strict=True)}

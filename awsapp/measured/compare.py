@@ -52,7 +52,8 @@ def inside(result, points: np.ndarray) -> np.ndarray:
         return occupancy_reached(result.occupancy, points)
     left = points * np.array([-1.0, 1.0, 1.0]) if result.inputs.side == "right" else points
     out = np.zeros(len(left), dtype=np.uint8)
-    test(np.ascontiguousarray(left, dtype=np.float64), out)
+    # writable too: numba compiles a read-only array (a C3D reader's) as a second type
+    test(np.require(left, np.float64, ['C', 'W']), out)
     return out.astype(bool)
 
 
