@@ -4,11 +4,15 @@ called with, so that preparing them leaves nothing for a computation to compile.
 from __future__ import annotations
 
 import importlib
+import os
 import pkgutil
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 from numba.core.registry import CPUDispatcher
 
 import awsapp.engine as engine
@@ -34,7 +38,7 @@ def _signatures() -> dict[str, list]:
     return found
 
 
-def test_after_prepare_no_model_compiles_anything_more():
+def _after_prepare_no_model_compiles_anything_more():
     calls = []
     prepare(lambda fraction, compiled: calls.append(fraction))
     assert calls[-1] == 1.0 and calls == sorted(calls) and len(calls) == len(KERNELS)
@@ -80,7 +84,7 @@ def test_every_kernel_is_cached_in_the_folder_of_its_sources():
         assert Path(kernel._cache._cache_path).is_relative_to(folder), kernel
 
 
-def test_read_only_points_compile_nothing_more():
+def _read_only_points_compile_nothing_more():
     """A recording's points may arrive read-only (a reader's buffer); numba would compile a
     read-only array as a second type of the whole exact test (about 12 s of one core) on
     the therapist's machine. The callers hand the kernels a writable copy instead."""
@@ -94,3 +98,17 @@ def test_read_only_points_compile_nothing_more():
     assert inside(result, points).shape == (10,)
     for kernel, signature, _ in KERNELS:
         assert kernel.signatures == [signature], kernel
+
+
+@pytest.mark.parametrize("check", ["_after_prepare_no_model_compiles_anything_more",
+                                   "_read_only_points_compile_nothing_more"])
+def test_in_a_fresh_process(check):
+    """Each check in a process of its own: the signatures a kernel holds are the process's,
+    and another test file run before in the same process (pytest -n) may have called a
+    kernel with other types on purpose."""
+    root = Path(__file__).resolve().parent.parent
+    proc = subprocess.run([sys.executable, "-c", f"from tests.test_engine_kernels import "
+                           f"{check}; {check}()"], cwd=root, capture_output=True, text=True,
+                          timeout=900, env=dict(os.environ, PYTHONPATH=str(root)))
+    assert proc.returncode == 0, proc.stderr[-3000:]
+
