@@ -92,20 +92,18 @@ class WorkspaceResult:
         occ = Occupancy(own.occupancy.fraction, own.occupancy.origin * s,
                         own.occupancy.cell_cm * s)
         points, shoulder = own.points * s, own.shoulder_cm * s
-        if inputs.side == "right":
-            occ = _mirror_occupancy(occ)
-            points = points * np.array([-1.0, 1.0, 1.0])
-            shoulder = shoulder * np.array([-1.0, 1.0, 1.0])
         cube = s ** 3
         levels = [{**lv, "cell_cm": lv["cell_cm"] * s,
                    **{k: lv[k] * cube for k in ("inner_dm3", "surface_dm3", "volume_dm3")}}
                   for lv in own.levels]
-        return WorkspaceResult(
-            inputs=inputs, settings=self.settings, volume_dm3=own.volume_dm3 * cube,
+        left = WorkspaceResult(
+            inputs=ArmInputs(inputs.height_cm, "left", inputs.rom, inputs.mode, None),
+            settings=self.settings, volume_dm3=own.volume_dm3 * cube,
             error_dm3=own.error_dm3 * cube, method=own.method, converged=own.converged,
             levels=levels, occupancy=occ, points=points, shoulder_cm=shoulder,
-            indices=compute_indices(occ, shoulder, inputs.side), elapsed_s=own.elapsed_s,
+            indices=compute_indices(occ, shoulder, "left"), elapsed_s=own.elapsed_s,
             notes=own.notes, from_cache=own.from_cache)
+        return left if inputs.side == "left" else left.mirrored()
 
     def to_json(self) -> dict:
         """Everything but the arrays, for `compute --json`, reports and files."""
