@@ -12,11 +12,17 @@ The folder is `awsapp/__pycache__/numba-<hash>` in a checkout or a writable inst
 folders of that tree are removed), else the user's cache folder. NUMBA_CACHE_DIR, when set,
 wins (`bench --cold` uses a fresh one). A frozen bundle is left alone: numba keys its cache
 on the executable there (installer/rthook_awsapp.py).
+
+Every module that defines kernels takes `njit` from here, so the folder is set before its
+first kernel whichever module is imported first, and only those modules import numba: the
+records, sync and the command line import `awsapp.engine`'s plain modules (inputs,
+settings) without numba's second of start-up.
 """
 
 from __future__ import annotations
 
 import hashlib
+import importlib.metadata
 import os
 import shutil
 import sys
@@ -28,9 +34,7 @@ KERNEL_SOURCES = ("engine", "measured")  # the folders whose modules define numb
 
 def sources_hash() -> str:
     """A short hash of every .py file of the folders that define kernels, and numba's version."""
-    import numba
-
-    digest = hashlib.sha256(numba.__version__.encode())
+    digest = hashlib.sha256(importlib.metadata.version("numba").encode())
     for folder in KERNEL_SOURCES:
         for path in sorted((PACKAGE / folder).glob("*.py")):
             digest.update(path.name.encode() + b"\0" + path.read_bytes())
@@ -62,3 +66,9 @@ def use_keyed_cache() -> None:
     from numba.core import config
 
     config.CACHE_DIR = str(cache_folder())
+
+
+use_keyed_cache()
+from numba import njit  # noqa: E402  (after the cache folder is set)
+
+__all__ = ["cache_folder", "njit", "sources_hash", "use_keyed_cache"]

@@ -112,3 +112,32 @@ def test_in_a_fresh_process(check):
                           timeout=900, env=dict(os.environ, PYTHONPATH=str(root)))
     assert proc.returncode == 0, proc.stderr[-3000:]
 
+
+
+def test_records_sync_and_the_plain_engine_modules_do_not_import_numba():
+    """A sync from a laptop's scheduled task, or reading a patient file, needs no kernel:
+    importing numba costs a second of CPU and 80 MB (a sync started in 0.22 s of CPU and
+    20 MB without it, 1.1 s and 102 MB with it, measured here)."""
+    code = ("import sys, awsapp.records.sync, awsapp.records.aws_file, awsapp.engine.inputs, "
+            "awsapp.engine.settings, awsapp.cli\n"
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in ('numba', 'llvmlite')))")
+    root = Path(__file__).resolve().parent.parent
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          cwd=root, env={**os.environ, "PYTHONPATH": str(root)}, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "[]"
+
+
+def test_a_kernel_module_imported_first_still_uses_the_keyed_folder():
+    """Whichever kernel module is imported first (measured's, before any engine module),
+    its kernels are cached in the folder keyed on the sources."""
+    code = ("from awsapp.measured import compare\nfrom awsapp import kernel_cache\n"
+            "from pathlib import Path\n"
+            "kernel = next(v for v in vars(compare).values() if hasattr(v, '_cache'))\n"
+            "print(Path(kernel._cache._cache_path).is_relative_to(kernel_cache.cache_folder()))")
+    root = Path(__file__).resolve().parent.parent
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          cwd=root, env={**env, "PYTHONPATH": str(root)}, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "True"

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from awsapp.kernel_cache import njit
 
 from .params import P_HCY, P_HCZ, P_HR, P_NR, P_NTOP, P_TA, P_TB, P_TBOT, P_TCY, P_TTOP
 

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from awsapp.kernel_cache import njit
 
 from .collision import segment_hits_body
 from .limits import flexion_limits, girdle_shoulder, humeral_elevation, rotation_limits

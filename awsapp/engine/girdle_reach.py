@@ -37,7 +37,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from awsapp.kernel_cache import njit
 
 from .inverse import pose_margin
 from .limits import girdle_shoulder

@@ -7,7 +7,7 @@ seen), HIT 4 (a point fell in it at this level).
 
 from __future__ import annotations
 
-from numba import njit
+from awsapp.kernel_cache import njit
 
 EMPTY, SURFACE, INNER, CANDIDATE, HIT = 0, 1, 2, 3, 4
 

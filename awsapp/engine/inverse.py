@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from awsapp.kernel_cache import njit
 
 from .collision import body_clearance
 from .forward import arm_vectors

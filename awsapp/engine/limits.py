@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import math
 
-from numba import njit
+from awsapp.kernel_cache import njit
 
 from .params import (
     MODEL_CONSTANT_GIRDLE,

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from awsapp.kernel_cache import njit
 
 from .collision import boxes_apart, segment_hits_body
 from .grid import CANDIDATE, HIT

@@ -28,7 +28,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from awsapp.kernel_cache import njit
 
 from awsapp.engine.cache import DEFAULT_CACHE
 from awsapp.engine.rsa import QUADRANTS, hemisphere_directions, occupancy_reached

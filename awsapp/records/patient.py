@@ -14,7 +14,6 @@ import uuid as _uuid
 from dataclasses import dataclass, field, fields
 
 from awsapp.engine.inputs import ArmInputs, parse_sheet
-from awsapp.engine.normative import normative_row_inputs
 
 from .limits import REFERENCES, ROM_FIELDS, SHEET_MODELS  # noqa: F401 (their home, re-exported)
 
@@ -141,6 +140,10 @@ class Patient:
     def normal_inputs(self) -> ArmInputs:
         """Engine inputs of the normal arm (AAOS) at this height, on the involved side, with
         the measured segment lengths if given; raises InputError as the form's rows do."""
+        # here, not at the top: normative.py computes workspaces (numba's kernels), and
+        # reading, writing and syncing records must not pay numba's start-up
+        from awsapp.engine.normative import normative_row_inputs
+
         return normative_row_inputs({"height_cm": self.height_cm, "side": self.side,
                                      **self.segments_cm})
 
