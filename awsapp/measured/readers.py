@@ -223,6 +223,38 @@ def _c3d_labels(reader, used: int) -> list[str]:
         [f"#{i + 1}" for i in range(len(labels), used)]
 
 
+def _c3d_claimed_frames(reader) -> int:
+    """Frames the file says it holds: the header's first to last frame (16-bit numbers), or
+    more where a longer trial says so in TRIAL:ACTUAL_START/END_FIELD (frame numbers) or
+    POINT:FRAMES and POINT:LONG_FRAMES (counts). Counted here rather than as the c3d
+    package's last_frame - first_frame + 1: that takes POINT:FRAMES, a count, for the last
+    frame's number, so a file numbering its frames from 0 (OptiTrack's) claimed one frame
+    more than it holds, and a cut one read the padding after its last frame as a frame."""
+    header = reader.header
+    first = int(header.first_frame)
+    claims = [int(header.last_frame) - first + 1]
+
+    def number(param) -> int:  # two 16-bit words
+        words = param.uint16_array
+        return int(words[0]) + int(words[1]) * 65536
+
+    for name in ("TRIAL:ACTUAL_END_FIELD", "POINT:FRAMES", "POINT:LONG_FRAMES"):
+        param = reader.get(name)
+        if param is None:
+            continue
+        try:
+            if name == "TRIAL:ACTUAL_END_FIELD":
+                start = reader.get("TRIAL:ACTUAL_START_FIELD")
+                claims.append(number(param) - (first if start is None else number(start)) + 1)
+            else:
+                count = param.float_value if param.bytes_per_element >= 4 else \
+                    param.uint16_value
+                claims.append(int(count) if math.isfinite(count) else 0)
+        except Exception:  # noqa: BLE001 - a damaged parameter claims nothing
+            pass
+    return max(claims)
+
+
 def _read_c3d(path: Path, choose) -> Recording:
     import c3d
 
@@ -235,7 +267,7 @@ def _read_c3d(path: Path, choose) -> Recording:
             per_frame = int(reader.analog_per_frame) if analog else 0
             scale = float(reader.point_scale)
             start = (int(reader._header.data_block) - 1) * 512
-            claimed = int(reader.last_frame) - int(reader.first_frame) + 1
+            claimed = _c3d_claimed_frames(reader)
         except MeasuredFileError:
             raise
         except Exception as exc:  # noqa: BLE001 - the library raises anything on a damaged header
