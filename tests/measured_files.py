@@ -1,11 +1,11 @@
 """Recordings written for the measured-reach tests and the fuzz harness: C3D through the
 `c3d` package (with the quirks of real systems put back by hand: NUL-padded labels, a
 scalar ANALOG:SCALE), TRC as OpenSim and OpenCap write it, and a subject whose arm,
-shoulders and pelvis stand in a lab at any heading."""
+shoulders and pelvis stand in a lab at any heading; and the folder of the public recordings
+committed beside them."""
 
 from __future__ import annotations
 
-import os
 import warnings
 from pathlib import Path
 
@@ -13,17 +13,18 @@ import c3d
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
+RECORDINGS = ROOT / "tests" / "data" / "recordings"
 
 
-def recordings_dir() -> Path | None:
-    """The public recordings (tests/data/README.md): $AWS_RECORDINGS, tests/data/recordings
-    of a developer's checkout, or shared/recordings beside the clone (as CI lays it)."""
-    candidates = [os.environ.get("AWS_RECORDINGS"), ROOT / "tests" / "data" / "recordings"]
-    candidates += [parent / "shared" / "recordings" for parent in ROOT.parents]
-    for c in candidates:
-        if c and Path(c).is_dir() and any(Path(c).iterdir()):
-            return Path(c)
-    return None
+def recordings_dir() -> Path:
+    """The public recordings committed beside the tests (tests/data/README.md: where each
+    comes from, its licence, what was cut). They are part of the checkout, so a folder
+    without them is a broken one: this says so, naming the folder, rather than letting
+    the tests that read them skip."""
+    if not any(RECORDINGS.glob("*.c3d")):
+        raise FileNotFoundError(f"{RECORDINGS} holds no recordings: the checkout is "
+                                "incomplete (tests/data/README.md lists what belongs there)")
+    return RECORDINGS
 
 
 def write_c3d(path, labels, frames_mm, claim_frames=None, up="+Z", analog=0,

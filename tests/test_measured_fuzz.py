@@ -7,10 +7,9 @@ from __future__ import annotations
 from tests.fuzz import fuzz_readers
 
 
-def test_mutated_recordings_give_no_traceback_and_bounded_memory(monkeypatch):
+def test_mutated_recordings_give_no_traceback_and_bounded_memory():
     # the public recordings join the seeds in the long run; here the written ones suffice
-    monkeypatch.setattr(fuzz_readers, "recordings_dir", lambda: None)
-    out = fuzz_readers.fuzz(500, seed=7)
+    out = fuzz_readers.fuzz(500, seed=7, public=False)
     assert out["tracebacks"] == 0, "\n".join(out["failures"][:3])
     assert out["read"] > 50 and out["refused"] > 50  # the mutations reach both outcomes
     assert out["rss_growth_mb"] < 200

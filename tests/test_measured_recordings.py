@@ -5,6 +5,7 @@ public recordings of tests/data/README.md (read, or refused in one line)."""
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -300,6 +301,8 @@ def test_duplicate_labels_are_refused_unless_told_which(tmp_path, wrist):
      ["Sub:STYLr", "Sub:STYLu"], "Sub:ACRO_tip", "ISB (styloids, STYLr, STYLu)"),
     (["LWristOut", "LWristIn", "LShoulderTop", "RShoulderTop"], "left",
      ["LWristOut", "LWristIn"], "LShoulderTop", "Qualisys sports"),
+    (["r_acromion", "r_humerus_epicondyle", "r_radius_styloid"], "right",
+     ["r_radius_styloid"], "r_acromion", "OpenSim arm26"),
 ])
 def test_known_marker_sets_find_the_wrist_and_shoulder(labels, side, wrist, shoulder, name):
     found = find_markers(labels, side)
@@ -434,9 +437,11 @@ def test_cli_says_which_frame_markers_and_segments(tmp_path, capsys, wrist):
 
 # --- public recordings --------------------------------------------------------------------
 
-DATA = recordings_dir()
-needs_data = pytest.mark.skipif(DATA is None, reason="the public recordings are not here "
-                                "(tests/data/README.md says where they live)")
+@pytest.fixture(scope="module")
+def data():
+    """The committed recordings: a checkout without them fails here, naming the folder."""
+    return recordings_dir()
+
 
 # file, side, options, what comes out: ("read", frames, markers used) or ("refused", words)
 RECORDINGS = [
@@ -456,8 +461,9 @@ RECORDINGS = [
     ("optotrak_ezc3d_probing.c3d", "right", {}, ("refused", "choose it with --wrist")),
     ("opensim_rajagopal_walk.trc", "right", {}, ("read", 100, ["R.Wrist"], "shoulder line")),
     ("opensim_rajagopal_walk.trc", "left", {}, ("read", 100, ["L.Wrist"], "shoulder line")),
-    ("opensim_arm26_elbow_flex.trc", "right", {"heading": 0.0},
-     ("read", 121, ["r_radius_styloid"], "given (--heading)")),
+    ("opensim_eformat_arm.trc", "right", {"wrist": ("RFAradius", "RFAulna"),
+                                          "shoulder": "RACR", "heading": 0.0},
+     ("read", 5, ["RFAradius", "RFAulna"], "given (--heading)")),
     ("opensim_blanks.trc", "right", {"wrist": ("RASI",), "shoulder": "C7"},
      ("refused", "too few frames show both markers of the pelvis (ASIS) LASI-RASI")),
     ("opencap_squats.trc", "left", {}, ("read", 200, ["LWrist"], "shoulder line")),
@@ -466,11 +472,24 @@ RECORDINGS = [
 ]
 
 
-@needs_data
+def test_the_recordings_folder_holds_what_the_readme_lists(data):
+    """Every recording tests/data/README.md lists is committed, the licence and the NOTICE
+    beside them name each one, and no recording is there unlisted."""
+    readme = (data.parent / "README.md").read_text(encoding="utf-8")
+    listed = {row.split("|")[1].strip() for row in readme.splitlines()
+              if re.match(r"\| [\w.]+\.(c3d|trc) \|", row)}
+    files = {p.name for p in data.iterdir()} - {"LICENSE", "NOTICE"}
+    assert listed == files and len(files) == 11
+    assert "Apache License" in (data / "LICENSE").read_text(encoding="utf-8")
+    notice = (data / "NOTICE").read_text(encoding="utf-8")
+    assert all(f"{name} (" in notice for name in files)
+
+
 @pytest.mark.parametrize("name, side, options, expected", RECORDINGS,
                          ids=[f"{r[0]}-{r[1]}-{len(r[2])}" for r in RECORDINGS])
-def test_public_recordings_are_read_or_refused_in_one_line(name, side, options, expected):
-    path = DATA / name
+def test_public_recordings_are_read_or_refused_in_one_line(data, name, side, options,
+                                                           expected):
+    path = data / name
     try:
         got = load_measured(path, side, SEG.shoulder_girdle, SEG.reach, **options)
     except MeasuredFileError as exc:
@@ -486,20 +505,24 @@ def test_public_recordings_are_read_or_refused_in_one_line(name, side, options, 
     assert len(got.points) > 0.5 * frames and np.all(np.isfinite(got.points))
 
 
-@needs_data
-def test_what_the_public_recordings_say_of_themselves():
-    """Systems, units, vertical axes and claims as the files hold them."""
-    vicon = read_recording(DATA / "vicon_nexus_upper_limb.c3d", {"Daphnee:STYLr"})
+def test_what_the_public_recordings_say_of_themselves(data):
+    """Systems, units, vertical axes and claims as the files hold them. OptiTrack numbers
+    its frames from 0 (header frames 0-299, POINT:FRAMES 300): 300 frames, not the 301
+    that POINT:FRAMES read as a last frame's number gave, the last one the block padding."""
+    vicon = read_recording(data / "vicon_nexus_upper_limb.c3d", {"Daphnee:STYLr"})
     assert vicon.system == "Vicon Vicon Nexus" and vicon.up == "+Z" and vicon.units == "mm"
     assert vicon.claimed_frames == 580 and vicon.frames == 120  # cut: the bytes say 120
-    racing = read_recording(DATA / "optotrak_ezc3d_racing.c3d", {"AcromionR"})
+    racing = read_recording(data / "optotrak_ezc3d_racing.c3d", {"AcromionR"})
     assert racing.up is None and racing.units == "m"
-    comma = read_recording(DATA / "pyomeca_comma.trc", {"STYLr"})
+    comma = read_recording(data / "pyomeca_comma.trc", {"STYLr"})
     assert comma.claimed_frames == 652 and comma.frames == 93
-    opencap = read_recording(DATA / "opencap_squats.trc", {"RWrist"})
+    opencap = read_recording(data / "opencap_squats.trc", {"RWrist"})
     assert opencap.units == "m" and opencap.up == "+Y"
-    blanks = read_recording(DATA / "opensim_blanks.trc", {"C7"})
+    blanks = read_recording(data / "opensim_blanks.trc", {"C7"})
     assert np.isnan(blanks.markers[blanks.labels.index("C7")]).all()
+    optitrack = read_recording(data / "optitrack_walking.c3d", {"Knee_Marker1"})
+    assert optitrack.frames == optitrack.claimed_frames == 300
+    assert np.isfinite(optitrack.markers[optitrack.labels.index("Knee_Marker1")][-1]).all()
 
 
 def test_a_visit_keeps_the_frame_and_marker_error_of_its_recording(tmp_path, wrist):

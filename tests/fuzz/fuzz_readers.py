@@ -5,12 +5,12 @@ refused with a MeasuredFileError of one line, never a traceback, in bounded memo
 
 Seeds are recordings written here (float C3D with and without analog, NUL-padded labels, a
 scalar ANALOG:SCALE; TRC as OpenSim, OpenCap and comma-separated writers leave them; CSV)
-and, where they are present, the public recordings of tests/data/README.md. Each case
-mutates one seed a few times (bytes flipped or set to extremes, header words and parameter
-bytes set to 0 / 0xFFFF / 0x7FFF, spans cut, repeated or inserted, lines and cells of a
-text file replaced, dropped or repeated, header values made absurd) and runs the reader,
-the placement (once with the markers found from the file, once with a heading given) and
-the segment measurement over it. tests/test_measured_fuzz.py runs a small count in CI.
+and the public recordings committed in tests/data/recordings. Each case mutates one seed a
+few times (bytes flipped or set to extremes, header words and parameter bytes set to 0 /
+0xFFFF / 0x7FFF, spans cut, repeated or inserted, lines and cells of a text file replaced,
+dropped or repeated, header values made absurd) and runs the reader, the placement (once
+with the markers found from the file, once with a heading given) and the segment
+measurement over it. tests/test_measured_fuzz.py runs a small count in CI.
 """
 
 from __future__ import annotations
@@ -36,8 +36,9 @@ CELLS = ("", "nan", "NaN", "inf", "-inf", "1e999", "-1e308", "abc", "\x00", "9" 
 UNITS = ("mm", "furlong", "", "\x00\x00", "M", "metres", "-1", "mm" * 200)
 
 
-def seeds(folder: Path) -> list[Path]:
-    """The files mutations start from."""
+def seeds(folder: Path, public: bool = True) -> list[Path]:
+    """The files mutations start from: written here, and the committed public recordings
+    under 200 kB unless `public` is False."""
     rng = np.random.default_rng(0)
     wrist = rng.normal([-30.0, 30.0, -10.0], 8.0, (40, 3))
     m = lab_subject(wrist, 21.0, 37.0)
@@ -62,9 +63,9 @@ def seeds(folder: Path) -> list[Path]:
     csv.write_text(header + "\n" + "\n".join(",".join(f"{v:.2f}" for v in row.ravel())
                                              for row in body) + "\n")
     out.append(csv)
-    public = recordings_dir()
-    if public is not None:
-        out += sorted(p for p in public.iterdir() if p.stat().st_size < 200_000)
+    if public:
+        out += sorted(p for p in recordings_dir().iterdir()
+                      if p.suffix in (".c3d", ".trc") and p.stat().st_size < 200_000)
     return out
 
 
@@ -150,8 +151,9 @@ def run_one(path: Path) -> str:
     return outcome
 
 
-def fuzz(count: int, seed: int = 1) -> dict:
-    """Run `count` cases; the tracebacks (at most 20 kept) and what the run cost."""
+def fuzz(count: int, seed: int = 1, public: bool = True) -> dict:
+    """Run `count` cases; the tracebacks (at most 20 kept) and what the run cost.
+    `public`: the public recordings join the written seeds."""
     rng = random.Random(seed)
     rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     start = time.perf_counter()  # clock: not asserted (reported)
@@ -160,7 +162,7 @@ def fuzz(count: int, seed: int = 1) -> dict:
     failed = 0
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        sources = [(p, p.read_bytes()) for p in seeds(folder)]
+        sources = [(p, p.read_bytes()) for p in seeds(folder, public)]
         case = folder / "case"
         for n in range(count):
             source, data = sources[n % len(sources)]
