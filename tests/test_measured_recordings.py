@@ -178,6 +178,16 @@ def test_nul_padded_labels_and_units_and_a_scalar_analog_scale_read(tmp_path, wr
     assert np.allclose(load(path).points, wrist, atol=0.02)
 
 
+def test_control_characters_in_c3d_labels_leave_the_refusal_one_line(tmp_path):
+    """What the fuzz harness found from the Motive file: POINT:LABELS whose bytes run on
+    into the next parameters (line breaks among them) is read with the breaks as spaces."""
+    path = tmp_path / "broken.c3d"
+    write_c3d(path, ["Hand\nL", "Marker\r\x0b\t2"], np.full((3, 2, 3), 100.0))
+    assert read_recording(path).labels == ["Hand L", "Marker   2"]
+    with pytest.raises(MeasuredFileError, match=r"choose it with --wrist \(Hand L, Marker   2\)$"):
+        load(path)
+
+
 @pytest.mark.parametrize("unit, scale", [("millimetres", 10.0), ("Meters", 0.01),
                                          ("CM", 1.0), ("mm.", 10.0)])
 def test_units_in_their_usual_spellings(tmp_path, unit, scale):

@@ -58,6 +58,7 @@ PLANE_NAMES = ("frontal", "sagittal", "horizontal")
 POINT = ""
 """Marker name of a CSV file's single unnamed point (columns x_cm, y_cm, z_cm)."""
 AXIS = re.compile(r"^([+-]?)([XYZ])$")
+CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
 
 
 class MeasuredFileError(ValueError):
@@ -169,8 +170,10 @@ def _too_many(path: Path, frames, markers: int) -> MeasuredFileError:
 
 
 def clean(text) -> str:
-    """A label or unit as the file means it: NUL padding and spaces gone."""
-    return str(text).replace("\x00", " ").strip()
+    """A label or unit as the file means it: NUL padding, spaces and other control
+    characters gone (a damaged label list runs on into the next parameter's bytes, line
+    breaks and all, which would break a one-line refusal that names the labels)."""
+    return CONTROL.sub(" ", str(text)).strip()
 
 
 def unit_of(path: Path, text: str, where: str) -> str:
