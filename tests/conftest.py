@@ -32,6 +32,28 @@ def pytest_configure(config):
         atexit.register(server.terminate)
 
 
+def pytest_xdist_auto_num_workers(config):
+    """`-n auto`: two worker processes per core. Much of a GUI or command-line test is
+    waiting (for an X server, a subprocess starting, a worker thread's result, a 20 s
+    smoke run), and with one worker per core those waits leave a core idle; a machine
+    busy with other work also shares its cores among processes, so two per core keep
+    the suite's share. Measured in docs/speed.md ("The test suite and CI")."""
+    return 2 * (os.cpu_count() or 1)
+
+
+def pytest_collection_modifyitems(config, items):
+    """Longest files first. `--dist loadfile` hands whole files to the workers in
+    collection order; a long file handed out last keeps one worker busy alone at the end.
+    A file's weight is the CPU seconds its `slow` tests state (`@pytest.mark.slow(cpu_s=N)`,
+    measured on the development machine), the rest keep their order after them."""
+    weight: dict = {}
+    for item in items:
+        mark = item.get_closest_marker("slow")
+        if mark:
+            weight[item.path] = weight.get(item.path, 0) + mark.kwargs.get("cpu_s", 30)
+    items.sort(key=lambda item: -weight.get(item.path, 0))
+
+
 @pytest.fixture(autouse=True)
 def _private_folders(tmp_path, monkeypatch):
     """Each test gets its own cache and data folders; nothing touches the user's."""

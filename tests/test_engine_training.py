@@ -29,6 +29,7 @@ def visit1():
     return gains, reports, threads
 
 
+@pytest.mark.slow(cpu_s=27)
 def test_one_gain_per_limit_ranked_largest_first(visit1):
     gains = visit1[0]
     assert sorted(g.field for g in gains) == sorted(LABELS)
@@ -63,6 +64,7 @@ def test_progress_comes_from_the_calling_thread_only(visit1):
     assert visit1[2] == {threading.get_ident()}
 
 
+@pytest.mark.slow(cpu_s=27)
 def test_two_at_a_time_gives_exactly_the_serial_answer(visit1):
     serial = training_gains(arm("W_L1"), compute_fn=UNCACHED, workers=1)
     assert serial == visit1[0]
@@ -137,6 +139,7 @@ def test_cancel_from_progress_raises_cancelled():
         training_gains(arm("W_L2"), progress=progress, cancel=stop, compute_fn=UNCACHED)
 
 
+@pytest.mark.slow(cpu_s=29)
 def test_first_estimates_come_before_the_converged_gains_and_change_nothing_final(visit1):
     """The papers' procedure first (every line marked, the same top limit as the converged
     ranking for the demo's first visit), then one ranking per converged variant, the top

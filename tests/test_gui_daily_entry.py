@@ -271,6 +271,7 @@ def window_settled(w) -> bool:
         w.tasks.lane(name).is_busy() for name in ("train", "rsa", "compare"))
 
 
+@pytest.mark.slow(cpu_s=38)
 def test_a_wrong_value_is_red_and_the_focus_on_before_any_other_event_is_handled(qtbot):
     """The field's reason and the focus's move happen inside the Tab key's own handler:
     nothing waits in the event loop for them, so no other work (a worker's result, a
@@ -301,6 +302,7 @@ def test_a_wrong_value_is_red_and_the_focus_on_before_any_other_event_is_handled
         close_window(w)
 
 
+@pytest.mark.slow(cpu_s=53)
 def test_the_print_preview_reuses_the_windows_results_and_computes_nothing_again(
         qtbot, monkeypatch, tmp_path):
     """The report process reads the rows' results from the result cache the window filled:
@@ -332,6 +334,7 @@ def test_the_print_preview_reuses_the_windows_results_and_computes_nothing_again
 
 
 # --- the model of the sheet (issue 13) ----------------------------------------------------
+@pytest.mark.slow(cpu_s=39)
 def test_the_shoulder_complex_applies_to_every_row_and_is_kept(qtbot, db):
     from PySide6.QtWidgets import QComboBox
 

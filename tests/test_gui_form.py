@@ -145,6 +145,7 @@ def test_user_guide_opens_inside_the_program(qtbot, window):
     assert len(text) > 2000
 
 
+@pytest.mark.slow(cpu_s=44)
 def test_print_makes_the_report_in_another_process(qtbot, monkeypatch):
     """Print runs `awsapp report` as a process (the window stays free) and opens a preview
     of a PDF that holds the patient's name and the row's volume."""

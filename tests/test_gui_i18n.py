@@ -385,6 +385,7 @@ def test_the_guide_is_in_the_interface_language_or_english(monkeypatch, tmp_path
     assert help_module.guide_path("en") == resource("help", "guide_en.html")
 
 
+@pytest.mark.slow(cpu_s=55)
 def test_print_makes_the_report_in_the_interface_language(qtbot, window, monkeypatch,
                                                         language):
     """In Slovenian, Print runs `awsapp report --lang sl`: the PDF and its preview are

@@ -37,6 +37,7 @@ def test_typed_row_shows_the_engines_result(qtbot, window):
         expected.volume_dm3)
 
 
+@pytest.mark.slow(cpu_s=33)
 def test_percent_of_healthy_and_comparison(qtbot, window):
     visit, healthy = window.table.visits[0], window.table.healthy
     values, healthy_values = fresh_row(), fresh_row((165, 55, 165, 20, 80, 60))

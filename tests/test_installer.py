@@ -169,7 +169,7 @@ def _bare_env(home: Path) -> dict:
     return {"HOME": str(home), "PATH": str(home / "empty-bin"), "LANG": "C.UTF-8"}
 
 
-@pytest.mark.slow
+@pytest.mark.slow(cpu_s=400)  # PyInstaller, a frozen cold compile, the GUI smoke run, the upgrade
 def test_bundle_builds_installs_and_passes_its_selftest(tmp_path):
     if importlib.util.find_spec("PyInstaller") is None:
         pytest.skip("PyInstaller is not installed (pip install '.[installer]')")

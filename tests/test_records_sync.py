@@ -532,6 +532,7 @@ def _uuids(target) -> set[str]:
         return {c.uuid for c in db.changes_since(-1)[0]}
 
 
+@pytest.mark.slow(cpu_s=45)
 @pytest.mark.parametrize("server", ["sqlite", "postgresql"])
 def test_a_sync_killed_at_random_moments_converges(tmp_path, request, server):
     """Twenty CLI syncs killed with SIGKILL at seeded random moments, each after a few

@@ -22,6 +22,7 @@ def _line(text: str, start: str) -> str:
     return lines[0]
 
 
+@pytest.mark.slow(cpu_s=59)
 def test_the_pdf_is_private_and_its_picture_folder_is_gone(demo_report):
     import os
     import stat

@@ -74,6 +74,7 @@ def _placed_texts(page) -> list[tuple[float, float, str]]:
     return found
 
 
+@pytest.mark.slow(cpu_s=25)
 @pytest.mark.parametrize("lang", LANGS)
 def test_page_count_is_the_footers_and_the_rendered_pages(reports, lang):
     r = reports[lang]
