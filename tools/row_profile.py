@@ -63,10 +63,10 @@ def _recording(runner, test, pts, span):
 def rows(n: int) -> list:
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "in.csv")
-        cohort_csv(path, n * 10)
+        cohort_csv(path, n * 70)
         with open(path) as fh:
             table = list(csv.DictReader(fh))
-    picked = table[::10][:n]  # one row of each made-up patient: heights and sides differ
+    picked = table[::70][:n]  # patients 0, 7, 14, ...: heights 150-185 cm, both sides
     keys = ("flexion", "retroflexion", "abduction", "adduction", "external_rotation",
             "internal_rotation")
     return [parse_sheet({**{k: float(r[k]) for k in keys}, "height_cm": float(r["height_cm"]),

@@ -38,6 +38,10 @@ from .params import (
 SCAN_STEP_DEG = 5.0
 SCAN_PSI = 36
 GOLDEN_STEPS = 18
+ELBOW_ROUNDING_DEG = 1e-3
+"""How far the elbow angle of a pose on the fibre can differ from the point's own by
+rounding (the psi walk derives it from the pose: at most a few 1e-6 degrees, where asin is
+steepest); an elbow slack below minus this is below zero for every pose."""
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -111,8 +115,12 @@ def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e, fsign):
 
 
 @njit(nogil=True, cache=True)
-def _margin_r(P, x, y, z, sin_e, r):
-    """g(R): margin in cm of the best pose with rotation angle r (degrees)."""
+def _margin_r(P, x, y, z, geo, r):
+    """g(R): margin in cm of the best pose with rotation angle r (degrees).
+
+    geo (reach_margin's): the elbow's sine (11), the two branches' elbow angles (degrees)
+    and their cosines (12-15), which the point fixes."""
+    sin_e = geo[11]
     dh, df = P[P_DH], P[P_DF]
     sx = -P[P_DSG]
     dx, dy, dz = x - sx, y, z
@@ -121,13 +129,13 @@ def _margin_r(P, x, y, z, sin_e, r):
         tx, ty, tz = cr * dx + sr * dy, -sr * dx + cr * dy, dz
     else:  # Ry(A) Rx(F) (Rz(R) v0) = d
         tx, ty, tz = dx, dy, dz
-    e1 = math.asin(sin_e) / DEG
     best = -1e9
     for branch in range(2):
-        e = e1 if branch == 0 else -180.0 - e1
+        # the elbow angle and its cosine depend on the point alone (reach_margin's geo)
+        e = geo[12] if branch == 0 else geo[14]
         if branch == 1 and P[P_EM] >= -90.0:
             break
-        ce = math.cos(e * DEG)
+        ce = geo[13] if branch == 0 else geo[15]
         v0y, v0z = df * ce, -dh + df * sin_e
         if P[P_ORDER] == ORDER_RR_RA_RF:
             vx, vy, vz = 0.0, v0y, v0z
@@ -215,7 +223,7 @@ def _margin_psi(P, x, y, z, geo, psi):
 def _g(P, x, y, z, geo, kind, t):
     if kind == 0:
         return _margin_psi(P, x, y, z, geo, t)
-    return _margin_r(P, x, y, z, geo[11], t)
+    return _margin_r(P, x, y, z, geo, t)
 
 
 @njit(nogil=True, cache=True)
@@ -235,7 +243,7 @@ def reach_margin(P, x, y, z):
         return dh + df - r
     if r <= abs(dh - df):
         return r - abs(dh - df)
-    geo = np.empty(12)
+    geo = np.empty(16)
     dx, dy, dz = dx / r, dy / r, dz / r
     cosal = (dh * dh + r * r - df * df) / (2.0 * dh * r)
     # p, q: an orthonormal basis of the plane normal to d
@@ -249,7 +257,18 @@ def reach_margin(P, x, y, z):
     geo[2], geo[3], geo[4] = dx, dy, dz
     geo[5], geo[6], geo[7] = px, py, pz
     geo[8], geo[9], geo[10] = dy * pz - dz * py, dz * px - dx * pz, dx * py - dy * px
-    geo[11] = (dh * dh + df * df - r * r) / (2.0 * dh * df)
+    geo[11] = sin_e = (dh * dh + df * df - r * r) / (2.0 * dh * df)
+    e1 = math.asin(sin_e) / DEG
+    e2 = -180.0 - e1
+    geo[12], geo[13] = e1, math.cos(e1 * DEG)
+    geo[14], geo[15] = e2, math.cos(e2 * DEG)
+    # The elbow angle is the point's alone (both branches, within rounding in the psi
+    # walk's poses): beyond the elbow's limits every pose's slack is below zero.
+    se = min(e1 - P[P_EM], P[P_EMAX] - e1)
+    if P[P_EM] < -90.0:
+        se = max(se, min(e2 - P[P_EM], P[P_EMAX] - e2))
+    if se < -ELBOW_ROUNDING_DEG:
+        return se * DEG * df
     starts = np.empty(4)
     steps = np.empty(4)
     kinds = np.empty(4, dtype=np.int64)
