@@ -19,6 +19,9 @@ still hold unreachable pockets and an empty one can still be entered by the work
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
+
 import numpy as np
 
 from .grid import HIT
@@ -165,60 +168,180 @@ class Strata:
                  | np.isin(k, self.shell_keys))
 
 
-def stratified_volume(runner, test, origin, h, strata: Strata, inner_cm3: float, seed, span,
-                      per_cube=2, inner_points=20_000, rest_points=20_000):
-    """Unbiased volume of the reachable set (cm³) by stratified Monte Carlo.
+MC_MARGIN = 0.5
+"""The Monte Carlo stops once 3σ ≤ MC_MARGIN · ν · V: half of what ν allows, so the
+reported bound stays well below ν even where the variance estimate of a round was low by
+chance (the estimate's own error, about 1/sqrt(2n) of σ, is then far from the margin)."""
 
-    Returns (estimate, standard error, surface shares, shell shares, inner share, points
-    tested). The
-    corner classification only shapes the strata (homogeneous strata give small variance);
-    reachability is measured by the exact test everywhere, so a cube wrongly called inner
-    or empty costs precision, never correctness.
+MC_PILOT = 64
+"""Points of every stratum in the first round, and the fewest any stratum ever has, so its
+share and variance are estimated from more than a handful of points."""
+
+MC_GROWTH = 8.0
+"""A round draws at most this many times the points drawn so far: a pilot that saw too
+little variance cannot ask for too few points at once, nor a noisy one for far too many."""
+
+MC_MAX_POINTS = 400_000
+"""Most points of one volume's Monte Carlo; where the bound is not met with them, the cubes
+are refined (strata more homogeneous) and measured again (volume._continuum)."""
+
+
+@dataclass
+class MonteCarlo:
+    """A stratified Monte Carlo volume: the estimate (cm³) and its standard error, and per
+    stratum (surface, shell, inner, rest) its volume (cm³), points drawn and reached share;
+    tested: all points drawn."""
+
+    estimate: float
+    sigma: float
+    volumes: dict
+    drawn: dict
+    shares: dict
+    tested: int
+
+
+class _Stratum:
+    """One stratum: a volume and a way to draw n uniform points in it.
+
+    `draw(n)` gives the points and a control value for each (or None): a function whose
+    mean over the stratum, `control_mean`, is known exactly. The share is estimated as that
+    mean plus the mean of (reached - control), which is unbiased for any control and has a
+    small variance when the control follows the reachable set (the surface cubes' corners,
+    interpolated)."""
+
+    def __init__(self, name: str, volume: float, draw, control_mean: float = 0.0):
+        self.name, self.volume, self.draw = name, volume, draw
+        self.control_mean = control_mean
+        self.n = 0
+        self.hits = 0
+        self.sum_d = self.sum_d2 = 0.0
+
+    def add(self, hit: np.ndarray, control) -> None:
+        d = hit.astype(np.float64) - (0.0 if control is None else control)
+        self.n += len(hit)
+        self.hits += int(hit.sum())
+        self.sum_d += float(d.sum())
+        self.sum_d2 += float((d * d).sum())
+
+    def share(self) -> float:
+        return self.control_mean + self.sum_d / self.n if self.n else 0.0
+
+    def spread(self) -> float:
+        """The standard deviation of (reached - control), at least that of a share of 3/n
+        (the rule of three, 95 %): a stratum whose every point fell on one side, or agreed
+        with its control, is not claimed exact."""
+        mean = self.sum_d / self.n
+        var = max(self.sum_d2 / self.n - mean * mean, 0.0) * self.n / max(self.n - 1, 1)
+        q = 3.0 / self.n
+        return math.sqrt(max(var, q * (1.0 - q)))
+
+    def variance(self) -> float:
+        return (self.volume * self.spread()) ** 2 / max(self.n - 1, 1)
+
+
+def _union_draw(rng, origin, cells, sizes, masks=None):
+    """Uniform points over the union of cubes (corner `cells` in units of `sizes`, cm); with
+    the cubes' corner masks, each point's control is the trilinear interpolation of its
+    cube's eight corner values (its mean over a cube is the cube's corner share)."""
+    weights = sizes ** 3 / (sizes ** 3).sum()
+    bits = None if masks is None else \
+        ((masks[:, None] & _BITS[None, :]) > 0).astype(np.float64)  # (m, 8)
+
+    def draw(n):
+        pick = rng.choice(len(cells), size=n, p=weights)
+        local = rng.random((n, 3))
+        pts = origin + (cells[pick] + local) * sizes[pick, None]
+        if bits is None:
+            return pts, None
+        control = np.zeros(n)
+        for b, corner in enumerate(_CORNERS):
+            w = np.prod(np.where(corner[None, :] == 1, local, 1.0 - local), axis=1)
+            control += bits[pick, b] * w
+        return pts, control
+    return draw
+
+
+def _rest_draw(rng, origin, h, strata: Strata):
+    """Uniform points over the rest of the cube: uniform in the cube, kept where no other
+    stratum is."""
+    total = strata.size * h
+
+    def draw(n):
+        kept = []
+        count = 0
+        while count < n:
+            pts = origin + rng.random((max(2 * (n - count), 64), 3)) * total
+            cells = np.minimum((pts - origin) // h, strata.size - 1).astype(np.int64)
+            pts = pts[strata.in_rest(cells)]
+            kept.append(pts)
+            count += len(pts)
+        return np.concatenate(kept)[:n], None
+    return draw
+
+
+def stratified_volume(runner, test, origin, h, strata: Strata, surface_masks: np.ndarray,
+                      inner_cm3: float, seed, span, rel_error: float) -> MonteCarlo:
+    """Unbiased volume of the reachable set (cm³) by stratified Monte Carlo, in rounds.
+
+    Four strata: the finest level's surface cubes, the empty shell around them, the inner
+    cubes of every level and the rest of the cube, each sampled uniformly over its union.
+    The surface stratum's points are measured against the trilinear interpolation of
+    their cube's corners (a control variate of known mean, `_Stratum`). A pilot of MC_PILOT
+    points each, then rounds that draw what Neyman's allocation
+    (n_k ∝ V_k s_k) needs for 3σ ≤ MC_MARGIN · ν · V, until the bound is met (or
+    MC_MAX_POINTS). The corner classification only shapes the strata (homogeneous strata
+    give small variance); reachability is measured by the exact test everywhere, so a cube
+    wrongly called inner or empty costs precision, never correctness.
     """
     rng = np.random.default_rng(seed)
     cube = h ** 3
-    tested = 0
-    estimate, variance, inner_share = 0.0, 0.0, 1.0
-    shares = {}
-    for name, cells in (("surface", strata.surface), ("shell", strata.shell)):
-        m = len(cells)
-        if m == 0:
-            shares[name] = np.zeros(0)
-            continue
-        k = max(2, per_cube)
-        pts = (cells[:, None, :] + rng.random((m, k, 3))).reshape(-1, 3) * h + origin
-        hit = _reachable(runner, test, pts, span).reshape(m, k).astype(np.float64)
-        shares[name] = hit.mean(axis=1)
-        estimate += shares[name].sum() * cube
-        variance += (hit.var(axis=1, ddof=1) / k).sum() * cube ** 2
-        tested += len(pts)
-    if inner_cm3 > 0:  # inner cubes: uniform points over their union
-        sizes = []
-        cells = []
+    strata_list = []
+    if len(strata.surface):
+        strata_list.append(_Stratum("surface", len(strata.surface) * cube, _union_draw(
+            rng, origin, strata.surface, np.full(len(strata.surface), h), surface_masks),
+            corner_share(surface_masks) / len(strata.surface)))
+    if len(strata.shell):
+        strata_list.append(_Stratum("shell", len(strata.shell) * cube, _union_draw(
+            rng, origin, strata.shell, np.full(len(strata.shell), h))))
+    if inner_cm3 > 0:
+        cells, sizes = [], []
         for lv, keys in enumerate(strata.inner_keys):
             size = strata.n0 << lv
-            c = np.stack([keys // size ** 2, (keys // size) % size, keys % size], axis=1)
-            cells.append(c)
-            sizes.append(np.full(len(c), h * 2 ** (strata.level - lv)))
-        cells, sizes = np.concatenate(cells), np.concatenate(sizes)
-        pick = rng.choice(len(cells), size=inner_points, p=sizes ** 3 / (sizes ** 3).sum())
-        pts = origin + (cells[pick] + rng.random((inner_points, 3))) * sizes[pick, None]
-        inner_share = p = _reachable(runner, test, pts, span).mean()
-        estimate += p * inner_cm3
-        variance += p * (1 - p) / (inner_points - 1) * inner_cm3 ** 2
-        tested += inner_points
-    # the rest of the cube: uniform points, kept where no other stratum is
-    total = strata.size * h
-    pts = origin + rng.random((rest_points, 3)) * total
-    cells = np.minimum((pts - origin) // h, strata.size - 1).astype(np.int64)
-    rest = strata.in_rest(cells)
-    rest_cm3 = total ** 3 - inner_cm3 - (len(strata.surface) + len(strata.shell)) * cube
-    if rest.sum() > 1 and rest_cm3 > 0:
-        p = _reachable(runner, test, pts[rest], span).mean()
-        estimate += p * rest_cm3
-        # with no hit, bound the share by the rule of three (95 %) rather than claim zero
-        q = max(p, 3.0 / rest.sum())
-        variance += q * (1 - q) / (rest.sum() - 1) * rest_cm3 ** 2
-        tested += int(rest.sum())
-    return (estimate, float(np.sqrt(variance)), shares["surface"], shares["shell"],
-            float(inner_share), tested)
+            cells.append(np.stack([keys // size ** 2, (keys // size) % size, keys % size],
+                                  axis=1))
+            sizes.append(np.full(len(keys), h * 2 ** (strata.level - lv)))
+        strata_list.append(_Stratum("inner", inner_cm3, _union_draw(
+            rng, origin, np.concatenate(cells), np.concatenate(sizes))))
+    rest_cm3 = (strata.size * h) ** 3 - inner_cm3 \
+        - (len(strata.surface) + len(strata.shell)) * cube
+    if rest_cm3 > 0:
+        strata_list.append(_Stratum("rest", rest_cm3, _rest_draw(rng, origin, h, strata)))
+    want = {s.name: MC_PILOT for s in strata_list}
+    lo, hi = span
+    while True:
+        draws = [(s, want[s.name] - s.n) for s in strata_list if want[s.name] > s.n]
+        if draws:
+            drawn_now = [s.draw(k) for s, k in draws]
+            hit = _reachable(runner, test, np.concatenate([d[0] for d in drawn_now]),
+                             (lo, lo + (hi - lo) / 2))
+            lo += (hi - lo) / 2
+            at = 0
+            for (s, k), (_, control) in zip(draws, drawn_now, strict=True):
+                s.add(hit[at:at + k], control)
+                at += k
+        estimate = sum(s.volume * s.share() for s in strata_list)
+        sigma = math.sqrt(sum(s.variance() for s in strata_list))
+        drawn = sum(s.n for s in strata_list)
+        goal = MC_MARGIN * rel_error * estimate / 3.0  # the σ that meets the bound
+        if sigma <= goal or drawn >= MC_MAX_POINTS or goal <= 0:
+            break
+        weights = {s.name: s.volume * s.spread() for s in strata_list}
+        total = sum(weights.values())
+        need = min((total / goal) ** 2, MC_GROWTH * drawn, MC_MAX_POINTS)
+        want = {name: max(MC_PILOT, int(math.ceil(need * w / total)))
+                for name, w in weights.items()}
+        if all(want[s.name] <= s.n for s in strata_list):  # Neyman asks nothing new: grow
+            want = {s.name: int(math.ceil(1.5 * s.n)) for s in strata_list}
+    return MonteCarlo(estimate, sigma, {s.name: s.volume for s in strata_list},
+                      {s.name: s.n for s in strata_list},
+                      {s.name: s.share() for s in strata_list}, drawn)

@@ -540,8 +540,9 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
     Cubes are refined while the corner-based estimate still changes by more than ν
     (eq. 15, after at least one split); then the volume is measured by stratified Monte
     Carlo over inner cubes, surface cubes, the empty shell around them and the rest of the
-    cube, with the exact reachability test. The error is three standard errors (99.7 %); if
-    it is not below ν·V, more points per surface cube are drawn, then the cubes refined.
+    cube, with the exact reachability test, in rounds until three standard errors (99.7 %)
+    are below ν·V/2 (continuum.MC_MARGIN); where MC_MAX_POINTS do not get there, the cubes
+    are refined and measured again. The error reported is the three standard errors.
     """
     st, test, origin = prob.settings, prob.reach_test(), prob.origin
     n, h = prob.n0, prob.h0
@@ -563,17 +564,14 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
                 level, level_bytes("continuum", prob.n0, level + 1, len(cells)))
         if level >= 1 and _stop(levels, st.rel_error) or not deeper:
             strata = C.Strata(inner_by_level, cells, level, prob.n0)
-            for per_cube in (2, 8, 32):
-                runner.check()
-                estimate, sigma, surface_share, shell_share, inner_share, sampled = \
-                    C.stratified_volume(
-                        runner, test, origin, h, strata, inner_cm3, 1000 + level,
-                        prob.span(level), per_cube)
-                if 3.0 * sigma <= st.rel_error * estimate:
-                    break
+            surface_masks = masks
+            runner.check()
+            mc = C.stratified_volume(runner, test, origin, h, strata, masks, inner_cm3,
+                                     1000 + level, prob.span(level), st.rel_error)
+            estimate, sigma = mc.estimate, mc.sigma
             last = levels[-1]
             levels[-1] = Level(last.n, last.cell_cm, last.inner_cm3, last.surface_cm3,
-                               estimate, last.work + sampled)
+                               estimate, last.work + mc.tested)
             converged = bool(3.0 * sigma <= st.rel_error * estimate)
             if converged or not deeper:
                 break
@@ -589,10 +587,14 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
     display = min(level, DISPLAY_LEVEL)
     m = prob.n0 * 2 ** display
     frac = np.zeros((m, m, m), dtype=np.float32)
+    # the field shows each surface cube by its share of reachable corners, the inner cubes
+    # and the shell by their strata's reached shares; it is then scaled to the estimate
     for lv, c in enumerate(inner_by_level):
-        _deposit(frac, c, lv, display, np.full(len(c), inner_share))
-    _deposit(frac, strata.surface, level, display, surface_share)
-    _deposit(frac, strata.shell, level, display, shell_share)
+        _deposit(frac, c, lv, display, np.full(len(c), mc.shares.get("inner", 1.0)))
+    _deposit(frac, strata.surface, level, display,
+             np.unpackbits(surface_masks[:, None], axis=1).sum(axis=1) / 8.0)
+    _deposit(frac, strata.shell, level, display,
+             np.full(len(strata.shell), mc.shares.get("shell", 0.0)))
     cell = prob.h0 / 2 ** display
     total = float(frac.sum(dtype=np.float64)) * cell ** 3
     if total > 0:  # the rest of the cube's few reachable points have no cube of their own
