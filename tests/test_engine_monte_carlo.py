@@ -21,6 +21,11 @@ from tests.helpers import arm
 FIXTURE = json.loads((Path(__file__).parent / "fixtures" / "bruteforce.json").read_text())
 
 
+def _goal(nu):
+    """The bound the Monte Carlo aims at, as a share of V."""
+    return min(C.MC_MARGIN * nu, C.MC_FLOOR)
+
+
 def _inputs(name):
     entry = FIXTURE[name]
     if "limits_FM_Fm_AM_Am_RM_Rm" in entry:
@@ -39,12 +44,13 @@ def _settings(name, nu):
 
 @pytest.mark.parametrize("name", ["W_L1", "W_R0", "SC_V1"])
 def test_the_default_volume_holds_its_bound_and_the_reference(name):
-    """ν = 10 %: the bound is below ν/2 of V (the Monte Carlo's margin) and contains the
-    brute-force volume, give or take the reference's own uncertainty."""
+    """ν = 10 %: the bound is below ν of V, and below the Monte Carlo's aim (1 % of V, the
+    floor), and contains the brute-force volume, give or take the reference's own
+    uncertainty."""
     result = compute(_inputs(name), _settings(name, 0.10), cache=None)
     ref = FIXTURE[name]
     assert result.method == "continuum" and result.converged
-    assert result.error_dm3 <= C.MC_MARGIN * 0.10 * result.volume_dm3
+    assert result.error_dm3 <= _goal(0.10) * result.volume_dm3 < 0.10 * result.volume_dm3
     assert abs(result.volume_dm3 - ref["volume_dm3"]) <= result.error_dm3 + ref["uncertainty_dm3"]
 
 
@@ -72,7 +78,7 @@ def test_the_estimate_is_unbiased_over_seeds(name):
                                 (0.0, 1.0), 0.10) for seed in range(8)]
     estimates = np.array([r.estimate for r in runs]) / 1000
     sigmas = np.array([r.sigma for r in runs]) / 1000
-    assert (3 * sigmas <= C.MC_MARGIN * 0.10 * estimates).all()
+    assert (3 * sigmas <= _goal(0.10) * estimates).all()
     assert len(set(estimates)) == len(runs)  # the seeds drew different points
     ref = FIXTURE[name]
     mean_sigma = np.sqrt((sigmas ** 2).sum()) / len(runs)
@@ -82,9 +88,10 @@ def test_the_estimate_is_unbiased_over_seeds(name):
 
 
 def test_points_follow_the_bound():
-    """ν = 10 % asks for far fewer points than ν = 1 % (σ ∝ 1/sqrt(n) where points fall on
-    both sides, 1/n in a stratum bounded by the rule of three), and every stratum gets at
-    least its pilot."""
+    """A bound of 1 % of V (ν = 10 %, the floor) asks for fewer points than one of 0.5 %
+    (ν = 1 %, half of ν): σ ∝ 1/sqrt(n) where points fall on both sides, 1/n in a stratum
+    bounded by the rule of three. Every stratum gets at least its pilot, and far fewer
+    points are drawn than the 60 000 of the fixed sample sizes before (issue 28)."""
     runner, test, origin, h, strata, masks, inner_cm3 = _strata("W_L1", 0.10)
     coarse = C.stratified_volume(runner, test, origin, h, strata, masks, inner_cm3, 1,
                                  (0.0, 1.0), 0.10)
@@ -92,6 +99,7 @@ def test_points_follow_the_bound():
                                (0.0, 1.0), 0.01)
     assert set(coarse.drawn) == {"surface", "shell", "inner", "rest"}
     assert min(coarse.drawn.values()) >= C.MC_PILOT
-    assert 3 * fine.sigma <= C.MC_MARGIN * 0.01 * fine.estimate
-    assert fine.tested > 10 * coarse.tested
-    assert coarse.tested < 3000
+    assert 3 * coarse.sigma <= _goal(0.10) * coarse.estimate
+    assert 3 * fine.sigma <= _goal(0.01) * fine.estimate
+    assert fine.tested > 1.5 * coarse.tested
+    assert coarse.tested < 20_000

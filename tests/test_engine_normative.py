@@ -63,7 +63,7 @@ CONVERGED_DM3 = {"W_L1": 231.4, "W_L2": 360.9, "W_L3": 399.4, "W_R0": 573.5}
 def test_larger_than_every_demo_row_at_the_same_height():
     patient = demo_patient()
     normal = normative_reference(patient.height_cm, patient.side)
-    assert normal.volume_dm3 == pytest.approx(599.0, abs=0.05)  # docs/model.md, "The normal arm"
+    assert normal.volume_dm3 == pytest.approx(601.95, abs=0.05)  # docs/model.md, "The normal arm"
     for name, volume in CONVERGED_DM3.items():
         assert normal.volume_dm3 > volume + normal.error_dm3, name
 

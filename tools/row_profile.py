@@ -43,9 +43,6 @@ def _stage() -> str:
         _LEVEL[0] += 1
         return f"level-{_LEVEL[0]} corners"
     if name == "stratified_volume":
-        stratum = local.get("stratum")  # the rounds' loop variable, if it has one
-        if stratum is not None:
-            return f"MC {stratum}"
         if "rest" in local:
             return "MC rest"
         if "pick" in local:
@@ -56,6 +53,14 @@ def _stage() -> str:
 
 def _recording(runner, test, pts, span):
     out = _original(runner, test, pts, span)
+    draws = sys._getframe(1).f_locals.get("draws")
+    if sys._getframe(1).f_code.co_name == "stratified_volume" and draws is not None:
+        at = 0  # one round tests the points of several strata at once
+        for stratum, k in draws:
+            _RECORD.append((f"MC {stratum.name}", np.array(pts[at:at + k]),
+                            out[at:at + k].copy()))
+            at += k
+        return out
     _RECORD.append((_stage(), np.array(pts), out.copy()))
     return out
 

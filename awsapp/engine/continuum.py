@@ -169,9 +169,16 @@ class Strata:
 
 
 MC_MARGIN = 0.5
-"""The Monte Carlo stops once 3σ ≤ MC_MARGIN · ν · V: half of what ν allows, so the
-reported bound stays well below ν even where the variance estimate of a round was low by
-chance (the estimate's own error, about 1/sqrt(2n) of σ, is then far from the margin)."""
+"""The Monte Carlo stops once 3σ ≤ MC_MARGIN · ν · V (or MC_FLOOR · V): half of what ν
+allows, so the reported bound stays well below ν even where the variance estimate of a
+round was low by chance (the estimate's own error, about 1/sqrt(2n) of σ, is then far from
+the margin)."""
+
+MC_FLOOR = 0.01
+"""The bound is never looser than 1 % of V, whatever ν: the training's gains of 10° are
+differences of two volumes, often 5-20 dm³, which a bound of ν/2 = 5 % of V at the
+default ν = 10 % (15-30 dm³) would drown (every gain "no measurable gain"; before issue
+28 the Monte Carlo's fixed sample sizes gave 0.25-0.5 % at ν = 10 %)."""
 
 MC_PILOT = 64
 """Points of every stratum in the first round, and the fewest any stratum ever has, so its
@@ -288,7 +295,7 @@ def stratified_volume(runner, test, origin, h, strata: Strata, surface_masks: np
     The surface stratum's points are measured against the trilinear interpolation of
     their cube's corners (a control variate of known mean, `_Stratum`). A pilot of MC_PILOT
     points each, then rounds that draw what Neyman's allocation
-    (n_k ∝ V_k s_k) needs for 3σ ≤ MC_MARGIN · ν · V, until the bound is met (or
+    (n_k ∝ V_k s_k) needs for 3σ ≤ min(MC_MARGIN · ν, MC_FLOOR) · V, until the bound is met (or
     MC_MAX_POINTS). The corner classification only shapes the strata (homogeneous strata
     give small variance); reachability is measured by the exact test everywhere, so a cube
     wrongly called inner or empty costs precision, never correctness.
@@ -332,7 +339,7 @@ def stratified_volume(runner, test, origin, h, strata: Strata, surface_masks: np
         estimate = sum(s.volume * s.share() for s in strata_list)
         sigma = math.sqrt(sum(s.variance() for s in strata_list))
         drawn = sum(s.n for s in strata_list)
-        goal = MC_MARGIN * rel_error * estimate / 3.0  # the σ that meets the bound
+        goal = min(MC_MARGIN * rel_error, MC_FLOOR) * estimate / 3.0  # σ meeting the bound
         if sigma <= goal or drawn >= MC_MAX_POINTS or goal <= 0:
             break
         weights = {s.name: s.volume * s.spread() for s in strata_list}

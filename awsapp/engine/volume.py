@@ -587,18 +587,23 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
     display = min(level, DISPLAY_LEVEL)
     m = prob.n0 * 2 ** display
     frac = np.zeros((m, m, m), dtype=np.float32)
-    # the field shows each surface cube by its share of reachable corners, the inner cubes
-    # and the shell by their strata's reached shares; it is then scaled to the estimate
+    # The field shows the inner cubes and the shell by their strata's reached shares and
+    # each surface cube by its share of reachable corners, scaled so that the surface cubes
+    # hold the rest of the estimate (the rest of the cube's few reachable points have no
+    # cube of their own); inner and empty cells keep their exact 1 and 0.
+    inner_share = mc.shares.get("inner", 1.0)
+    shell_share = mc.shares.get("shell", 0.0)
     for lv, c in enumerate(inner_by_level):
-        _deposit(frac, c, lv, display, np.full(len(c), mc.shares.get("inner", 1.0)))
-    _deposit(frac, strata.surface, level, display,
-             np.unpackbits(surface_masks[:, None], axis=1).sum(axis=1) / 8.0)
-    _deposit(frac, strata.shell, level, display,
-             np.full(len(strata.shell), mc.shares.get("shell", 0.0)))
+        _deposit(frac, c, lv, display, np.full(len(c), inner_share))
+    _deposit(frac, strata.shell, level, display, np.full(len(strata.shell), shell_share))
+    corners = np.unpackbits(surface_masks[:, None], axis=1).sum(axis=1) / 8.0
+    surface_cm3 = estimate - inner_share * inner_cm3 - shell_share * len(strata.shell) * h ** 3
+    if len(corners) and corners.sum() > 0:
+        corners = np.minimum(1.0, corners * max(surface_cm3, 0.0) / (corners.sum() * h ** 3))
+    elif len(corners):
+        corners[:] = min(1.0, max(surface_cm3, 0.0) / (len(corners) * h ** 3))
+    _deposit(frac, strata.surface, level, display, corners)
     cell = prob.h0 / 2 ** display
-    total = float(frac.sum(dtype=np.float64)) * cell ** 3
-    if total > 0:  # the rest of the cube's few reachable points have no cube of their own
-        frac *= np.float32(estimate / total)
     return VolumeResult(levels, Occupancy(frac, origin, cell), points,
                         estimate, 3.0 * sigma, converged, "continuum",
                         [] if converged else budget_note or _not_converged_note(st))
