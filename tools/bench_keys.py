@@ -1,35 +1,54 @@
 """The bench's batch_N_rows_s, precise_healthy_s and sc_precise_healthy_s keys alone, with
-awsapp.bench's own functions, plus the batch's CPU per row (children and self):
+awsapp.bench's own functions, plus the CPU seconds behind them (the batch's: its worker
+processes and this one, per row). `bench --batch` also runs 1 000 rows, which takes the
+better part of an hour today (issue 28).
 
     PYTHONPATH=. python tools/bench_keys.py [ROWS]   # ROWS default 100
+"""
 
-`bench --batch` also runs 1 000 rows, which takes the better part of an hour today."""
-import json, os, resource, sys, time
+from __future__ import annotations
+
+import json
+import os
+import resource
+import sys
+import time
+
 from awsapp import bench as B
 from awsapp.engine.settings import PRECISE_SETTINGS, SC_PRECISE_SETTINGS
 from awsapp.engine.workspace import compute
 from awsapp.records.demo import HEALTHY
-def main():
-    healthy = B._arm(HEALTHY, side="right")
-    compute(healthy, PRECISE_SETTINGS, cache=None); compute(healthy, SC_PRECISE_SETTINGS, cache=None)
-    rep = {"python_path": os.environ.get("PYTHONPATH"), "load_before": os.getloadavg()[0]}
-    t0 = time.process_time()
-    rep["precise_healthy_s"], p = B._median_time(lambda: compute(healthy, PRECISE_SETTINGS, cache=None), 3)
-    rep["precise_healthy_cpu_s"] = (time.process_time() - t0) / 3
-    rep["precise_healthy_dm3"], rep["precise_healthy_error_dm3"] = p.volume_dm3, p.error_dm3
-    t0 = time.process_time()
-    rep["sc_precise_healthy_s"], p = B._median_time(lambda: compute(healthy, SC_PRECISE_SETTINGS, cache=None), 3)
-    rep["sc_precise_healthy_cpu_s"] = (time.process_time() - t0) / 3
-    rep["sc_precise_healthy_dm3"], rep["sc_precise_healthy_error_dm3"] = p.volume_dm3, p.error_dm3
+
+
+def _cpu() -> float:
+    """CPU seconds of this process and its finished children."""
+    total = 0.0
+    for who in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN):
+        usage = resource.getrusage(who)
+        total += usage.ru_utime + usage.ru_stime
+    return total
+
+
+def _precise(report: dict, key: str, arm, settings) -> None:
+    compute(arm, settings, cache=None)  # load the kernels
+    start = time.process_time()
+    report[f"{key}_s"], result = B._median_time(lambda: compute(arm, settings, cache=None), 3)
+    report[f"{key}_cpu_s"] = (time.process_time() - start) / 3
+    report[f"{key}_dm3"], report[f"{key}_error_dm3"] = result.volume_dm3, result.error_dm3
+
+
+def main() -> None:
     rows = int(sys.argv[1]) if len(sys.argv) > 1 else 100
-    c0 = resource.getrusage(resource.RUSAGE_CHILDREN); s0 = resource.getrusage(resource.RUSAGE_SELF)
-    rep[f"batch_{rows}_rows_s"] = B.batch_benchmark(rows)
-    c1 = resource.getrusage(resource.RUSAGE_CHILDREN); s1 = resource.getrusage(resource.RUSAGE_SELF)
-    cpu = (c1.ru_utime + c1.ru_stime - c0.ru_utime - c0.ru_stime) + (s1.ru_utime + s1.ru_stime - s0.ru_utime - s0.ru_stime)
-    rep["batch_cpu_per_row_s"] = cpu / rows
-    rep["load_after"] = os.getloadavg()[0]
-    print(json.dumps(rep))
+    healthy = B._arm(HEALTHY, side="right")
+    report = {"load_before": os.getloadavg()[0]}
+    _precise(report, "precise_healthy", healthy, PRECISE_SETTINGS)
+    _precise(report, "sc_precise_healthy", healthy, SC_PRECISE_SETTINGS)
+    start = _cpu()
+    report[f"batch_{rows}_rows_s"] = B.batch_benchmark(rows)
+    report["batch_cpu_per_row_s"] = (_cpu() - start) / rows
+    report["load_after"] = os.getloadavg()[0]
+    print(json.dumps(report))
 
 
-if __name__ == '__main__':
+if __name__ == "__main__":  # the batch's worker processes import this file again
     main()
