@@ -6,7 +6,7 @@ stage that asked for it (level-0 corners, level-1 corners, ..., and the Monte Ca
 strata), then times the test again on each stage's points split into those outside the
 ball of the arm's reach (the kernel's cheap early return), reached and unreached.
 
-    PYTHONPATH=. python tools/row_profile.py [--rows 6] [--sc-rows 1]
+    PYTHONPATH=. python tests/tools/row_profile.py [--rows 6] [--sc-rows 1]
 """
 
 from __future__ import annotations

@@ -3,7 +3,7 @@ awsapp.bench's own functions, plus the CPU seconds behind them (the batch's: its
 processes and this one, per row). `bench --batch` also runs 1 000 rows, which takes the
 better part of an hour today (issue 28).
 
-    PYTHONPATH=. python tools/bench_keys.py [ROWS]   # ROWS default 100
+    PYTHONPATH=. python tests/tools/bench_keys.py [ROWS]   # ROWS default 100
 """
 
 from __future__ import annotations
