@@ -88,7 +88,7 @@ def _not_computed(*_args, **_kwargs):
     raise RuntimeError("not computed in this test")
 
 
-@pytest.mark.slow(cpu_s=45)  # about 45 s: fifteen patients through two databases, sync and the window
+@pytest.mark.slow(cpu_s=45)  # fifteen patients through two databases, sync and the window
 def test_a_patient_survives_every_store_and_the_window_field_by_field(qtbot, tmp_path,
                                                                       monkeypatch):
     monkeypatch.setattr(results_module, "compute_row", _not_computed)

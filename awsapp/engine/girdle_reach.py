@@ -37,6 +37,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
 from awsapp.kernel_cache import njit
 
 from .inverse import pose_margin

@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
 from awsapp.kernel_cache import njit
 
 from .collision import body_clearance

@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+
 from awsapp.kernel_cache import njit
 
 from .collision import boxes_apart, segment_hits_body

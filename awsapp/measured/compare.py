@@ -28,12 +28,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from awsapp.kernel_cache import njit
 
 from awsapp.engine.cache import DEFAULT_CACHE
 from awsapp.engine.rsa import QUADRANTS, hemisphere_directions, occupancy_reached
 from awsapp.engine.rsa import relative_surface_area as model_rsa
 from awsapp.engine.volume import exact_reach_test
+from awsapp.kernel_cache import njit
 
 from .placement import MeasuredReach
 from .planes import compare_plane, plane_mask, plane_points
