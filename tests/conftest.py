@@ -32,15 +32,6 @@ def pytest_configure(config):
         atexit.register(server.terminate)
 
 
-def pytest_xdist_auto_num_workers(config):
-    """`-n auto`: two worker processes per core. Much of a GUI or command-line test is
-    waiting (for an X server, a subprocess starting, a worker thread's result, a 20 s
-    smoke run), and with one worker per core those waits leave a core idle; a machine
-    busy with other work also shares its cores among processes, so two per core keep
-    the suite's share. Measured in docs/speed.md ("The test suite and CI")."""
-    return 2 * (os.cpu_count() or 1)
-
-
 def pytest_collection_modifyitems(config, items):
     """Longest files first. `--dist loadfile` hands whole files to the workers in
     collection order; a long file handed out last keeps one worker busy alone at the end.
