@@ -73,6 +73,24 @@ def test_left_and_right_arm_are_mirror_images():
     assert np.allclose(left.occupancy.fraction[::-1], right.occupancy.fraction)
 
 
+def test_the_two_sides_of_one_row_share_a_cache_entry():
+    """A right arm is the left one mirrored, so the cache hands the left arm's entry to the
+    right one (a cohort's identical rows on opposite sides compute once); what comes back
+    is the mirror image, as a computation of its own gives it."""
+    from awsapp.engine.cache import ResultCache
+
+    quick = Settings(resolution_deg=12.0, max_level=1)
+    cache = ResultCache(disk=False)
+    right = compute(arm("W_L2", side="right"), quick, cache=cache)
+    left = compute(arm("W_L2", side="left"), quick, cache=cache)
+    assert not right.from_cache and left.from_cache
+    alone = compute(arm("W_L2", side="left"), quick, cache=None)
+    assert left.volume_dm3 == alone.volume_dm3 and left.error_dm3 == alone.error_dm3
+    assert np.array_equal(left.occupancy.fraction, alone.occupancy.fraction)
+    assert np.array_equal(right.occupancy.fraction, alone.occupancy.fraction[::-1])
+    assert left.shoulder_cm[0] == -right.shoulder_cm[0] < 0
+
+
 @pytest.mark.parametrize("field, more", [("flexion", 30), ("external_rotation", 20),
                                          ("abduction", 20), ("retroflexion", 15)])
 def test_larger_range_never_gives_smaller_volume(field, more):

@@ -11,11 +11,11 @@ more of each limit adds) and the agreement of a measured reach with the workspac
 
 from __future__ import annotations
 
-from awsapp.engine.cache import DEFAULT_CACHE, result_key
+from awsapp.engine.cache import DEFAULT_CACHE
 from awsapp.engine.inputs import ArmInputs
 from awsapp.engine.settings import Settings
 from awsapp.engine.training import estimate_settings
-from awsapp.engine.workspace import WorkspaceResult, compute
+from awsapp.engine.workspace import WorkspaceResult, compute, workspace_key
 
 
 def first_estimate(inputs: ArmInputs, settings: Settings, cancel=None,
@@ -27,7 +27,7 @@ def first_estimate(inputs: ArmInputs, settings: Settings, cancel=None,
     the settings are the papers' already, or the converged result is in the cache."""
     rough = estimate_settings(settings)
     if rough == settings or (cache is not None and cache.get(
-            result_key(inputs.to_dict(), settings.to_dict())) is not None):
+            workspace_key(inputs, settings)) is not None):
         return None
     # on the calling thread (threads=1): in the engine's shared pool its chunks would queue
     # behind those of the converged computations already running (a model switch: 20 s)

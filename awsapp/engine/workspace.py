@@ -143,6 +143,14 @@ def _as_cancel(cancel):
     return cancel
 
 
+def workspace_key(inputs: ArmInputs, settings: Settings) -> str:
+    """The result cache's key of a workspace. The engine computes every arm as a left arm
+    and mirrors a right one when it hands the result back (compute), so the two sides of one
+    row share an entry: a cohort's or a clinic's identical rows on opposite sides compute
+    once."""
+    return result_key({**inputs.to_dict(), "side": "left"}, settings.to_dict())
+
+
 def compute(inputs: ArmInputs, settings: Settings | None = None, progress=None, cancel=None,
             cache: ResultCache | None = DEFAULT_CACHE, threads: int | None = None
             ) -> WorkspaceResult:
@@ -151,7 +159,7 @@ def compute(inputs: ArmInputs, settings: Settings | None = None, progress=None, 
     Raises Cancelled if cancel() became true; never returns a partial result.
     """
     settings = settings or Settings()
-    key = result_key(inputs.to_dict(), settings.to_dict())
+    key = workspace_key(inputs, settings)
     start = time.perf_counter()
     entry = cache.get(key) if cache is not None else None
     from_cache = entry is not None
