@@ -37,8 +37,11 @@ def test_healthy_section_contains_the_first_visit(rows):
     v1 = np.vstack(outlines["V1"])
     h = np.vstack(outlines["H"])
     # both reach the side to the edge of the grid (full reach); only the healthy arm
-    # reaches far overhead (the first visit has 65° flexion, 80° abduction)
-    assert h[:, 0].min() <= v1[:, 0].min() + 1e-4
+    # reaches far overhead (the first visit has 65° flexion, 80° abduction). At the grid's
+    # edge the outline lies where the edge cells' values cross 0.5, and each arm's surface
+    # cubes are scaled to its own volume, so the two edges may differ by a fraction of a
+    # millimetre (0.2 mm here, cells of 2.7 cm)
+    assert h[:, 0].min() <= v1[:, 0].min() + 0.05
     assert h[:, 1].max() > v1[:, 1].max() + 20
 
 

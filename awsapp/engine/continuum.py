@@ -84,6 +84,28 @@ def _classify(mask_grid, cells, hit_grid):
     return cells[inner], cells[surface], masks[surface]
 
 
+def _midway_shares(samples: int = 6) -> np.ndarray:
+    """For each of the 256 corner masks, the share of its cube where the trilinear
+    interpolation of the corners (1 reached, 0 not) is at least 1/2, on samples³ points."""
+    t = (np.arange(samples) + 0.5) / samples
+    x, y, z = np.meshgrid(t, t, t, indexing="ij")
+    weights = np.stack([(x if i else 1 - x) * (y if j else 1 - y) * (z if k else 1 - z)
+                        for i, j, k in _CORNERS])  # (8, s, s, s)
+    bits = (np.arange(256)[:, None] >> np.arange(8)[None, :]) & 1
+    return (np.tensordot(bits, weights, axes=(1, 0)) >= 0.5).mean(axis=(1, 2, 3))
+
+
+_MIDWAY = _midway_shares()
+
+
+def midway_share(masks: np.ndarray) -> np.ndarray:
+    """Each cube's share inside the surface that passes midway between its reached and
+    unreached corners: what the window's envelope shows of a surface cube. Its plain share
+    of reachable corners (the mean of that interpolation) is a blurred occupancy, whose
+    smoothed 0.5 contour came out 2.4 % inside the workspace (V1)."""
+    return _MIDWAY[masks]
+
+
 def corner_share(masks: np.ndarray) -> float:
     """Estimated number of cubes filled, counting each by its share of reachable corners."""
     return float(np.unpackbits(masks[:, None], axis=1).sum()) / 8.0

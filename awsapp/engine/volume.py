@@ -587,17 +587,17 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
     display = min(level, DISPLAY_LEVEL)
     m = prob.n0 * 2 ** display
     frac = np.zeros((m, m, m), dtype=np.float32)
-    # The field shows the inner cubes and the shell by their strata's reached shares and
-    # each surface cube by its share of reachable corners, scaled so that the surface cubes
-    # hold the rest of the estimate (the rest of the cube's few reachable points have no
-    # cube of their own); inner and empty cells keep their exact 1 and 0.
+    # The field shows the inner cubes by their stratum's reached share and each surface
+    # cube by its share inside the surface midway between its reached and unreached
+    # corners (continuum.midway_share), scaled so that the surface cubes hold the rest of
+    # the estimate: the shell's and the rest of the cube's reachable parts lie against the
+    # surface cubes and have no cubes of their own here (spread evenly over the shell they
+    # would sit below the envelope's 0.5 level). Empty cells keep their exact 0.
     inner_share = mc.shares.get("inner", 1.0)
-    shell_share = mc.shares.get("shell", 0.0)
     for lv, c in enumerate(inner_by_level):
         _deposit(frac, c, lv, display, np.full(len(c), inner_share))
-    _deposit(frac, strata.shell, level, display, np.full(len(strata.shell), shell_share))
-    corners = np.unpackbits(surface_masks[:, None], axis=1).sum(axis=1) / 8.0
-    surface_cm3 = estimate - inner_share * inner_cm3 - shell_share * len(strata.shell) * h ** 3
+    corners = C.midway_share(surface_masks)
+    surface_cm3 = estimate - inner_share * inner_cm3
     if len(corners) and corners.sum() > 0:
         corners = np.minimum(1.0, corners * max(surface_cm3, 0.0) / (corners.sum() * h ** 3))
     elif len(corners):
