@@ -30,7 +30,10 @@ def test_the_view_shows_first_and_latest_visit_and_the_mirrored_healthy_arm(qtbo
     qtbot.waitUntil(lambda: w.view.drawn_labels == ["V1  4.7.2002", "V3  5.8.2002",
                                                     "Vh  healthy, mirrored"],
                     timeout=WAIT_MS)
-    assert painted_share(w.view.plotter) > 0.05
+    # the labels are set when the scene is built; Qt paints it on a later turn of the event
+    # loop, and a screenshot taken in between under load was still blank (a CI run beside
+    # another): wait for the painting, which fails if the view never shows it
+    qtbot.waitUntil(lambda: painted_share(w.view.plotter) > 0.05, timeout=WAIT_MS)
     with qtbot.waitSignal(w.view.drawn, timeout=WAIT_MS):
         w.controls.row_boxes["V2"].setChecked(True)
     assert w.view.drawn_labels[1] == "V2  19.7.2002"
