@@ -5,6 +5,7 @@
 #
 #   bash installer/build.sh                # fresh virtual environment in build/installer/venv
 #   bash installer/build.sh --python PY    # use PY's environment as it is (no venv, no pip)
+#   bash installer/build.sh --gzip-level N # the archive's gzip level, 1-9 (default 6)
 #
 # The fresh environment gets exactly the lock file's versions and bytes
 # (installer/requirements-linux-py311.txt, `pip install --require-hashes`; refresh it with
@@ -20,11 +21,19 @@ DIST="$ROOT/dist"
 PYTHON=""
 LOCK=installer/requirements-linux-py311.txt
 LOCKED=no  # --python: that environment as it is, recorded as not installed from the lock
+# gzip -6 makes the 790 MB folder a 269 MB archive in 76 s of CPU, -1 a 299 MB one in 29 s
+# (measured 2026-12-22): a release keeps 6, the test suite's build (tests/test_installer.py)
+# takes 1, since the archive's format and what unpacks it are the same
+GZIP_LEVEL=6
 
 while [ $# -gt 0 ]; do
   case "$1" in
     --python) PYTHON="$2"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    --gzip-level)
+      case "$2" in [1-9]) GZIP_LEVEL="$2" ;;
+        *) echo "build.sh: --gzip-level takes 1 to 9, not '$2'" >&2; exit 2 ;; esac
+      shift 2 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     *) echo "build.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -74,7 +83,7 @@ install -m 644 "$ROOT/installer/sbom-linux-py311.cdx.json" "$DIST/awsapp/sbom.cd
 
 PLATFORM="$(uname -s | tr "[:upper:]" "[:lower:]")-$(uname -m)"  # linux-x86_64
 ARCHIVE="$DIST/awsapp-$VERSION-$PLATFORM.tar.gz"
-tar -C "$DIST" -czf "$ARCHIVE" awsapp
+tar -C "$DIST" -cf - awsapp | gzip -"$GZIP_LEVEL" > "$ARCHIVE"
 echo "bundle  $DIST/awsapp ($(du -sh "$DIST/awsapp" | cut -f1))"
 echo "archive $ARCHIVE ($(du -sh "$ARCHIVE" | cut -f1))"
 echo "built in $(( $(date +%s) - start )) s"

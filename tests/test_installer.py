@@ -174,8 +174,8 @@ def test_bundle_builds_installs_and_passes_its_selftest(tmp_path):
     if importlib.util.find_spec("PyInstaller") is None:
         pytest.skip("PyInstaller is not installed (pip install '.[installer]')")
     build = subprocess.run(["bash", str(ROOT / "installer" / "build.sh"), "--python",
-                            sys.executable], cwd=ROOT, capture_output=True, text=True,
-                           timeout=1800)
+                            sys.executable, "--gzip-level", "1"],  # 47 s of CPU less
+                           cwd=ROOT, capture_output=True, text=True, timeout=1800)
     assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
     archives = list((ROOT / "dist").glob(f"awsapp-{__version__}-linux-*.tar.gz"))
     assert len(archives) == 1
@@ -326,27 +326,28 @@ with Database() as db:
 json.dump(out, sys.stdout)
 """
 
-# the current engine's volumes of every visit, once from the upgraded database and once from
-# the documents the old version wrote (stdin): the upgrade hands the engine the same inputs
-_NEW_VERSION_VOLUMES = r"""
+# the engine's inputs of every visit (or why there are none), once from the upgraded
+# database and once from the documents the old version wrote (stdin): the upgrade hands the
+# engine the same inputs. The engine is deterministic in its inputs and settings, so equal
+# inputs are equal volumes; computing them here cost a minute of CPU and proved no more.
+_NEW_VERSION_INPUTS = r"""
 import json, sys
-from awsapp.engine.workspace import compute
 from awsapp.records import aws_file
 from awsapp.records.database import Database
 
-def volumes(patient):
+def inputs(patient):
     found = []
     for visit in patient.visits:
         try:
-            found.append(compute(patient.visit_inputs(visit), cache=None).volume_dm3)
+            found.append(repr(patient.visit_inputs(visit)))
         except Exception as exc:
             found.append(type(exc).__name__)
-    return found
+    return [patient.model, found]
 
 with Database() as db:
-    upgraded = {patient.uuid: volumes(patient)
+    upgraded = {patient.uuid: inputs(patient)
                 for patient in map(db.load_patient, (s.id for s in db.list_patients()))}
-written = {uuid: volumes(aws_file.from_document(doc))
+written = {uuid: inputs(aws_file.from_document(doc))
            for uuid, doc in json.load(sys.stdin).items()}
 json.dump({"upgraded": upgraded, "written": written}, sys.stdout)
 """
@@ -358,9 +359,9 @@ def _upgrade_keeps_every_patient(tmp_path: Path, unpacked: Path) -> None:
     folder installed with install.sh; it saves two patients and a preference and notes
     their documents. The current bundle is then installed over it, and its own `awsapp`
     upgrades the database, lists every patient and exports each: the documents are the old
-    ones, the preference and the backups are there, and the current engine computes the
-    same volumes from the upgraded database as from the documents the old version wrote (an
-    engine may change between versions; the inputs it is handed may not).
+    ones, the preference and the backups are there, and the current program hands the engine
+    the same inputs from the upgraded database as from the documents the old version wrote
+    (an engine may change between versions; the inputs it is handed may not).
 
     What this does not prove: that an old *bundle* (its frozen libraries) wrote the file,
     since no earlier release is tagged yet; tag this one and the next release can install
@@ -432,11 +433,12 @@ def _upgrade_keeps_every_patient(tmp_path: Path, unpacked: Path) -> None:
                                                           strict=True)]
                           for u, p in after.items()}
     assert json.loads((data / "preferences.json").read_text())["language"] == "sl"
-    volumes = subprocess.run([sys.executable, "-c", _NEW_VERSION_VOLUMES],
+    handed = subprocess.run([sys.executable, "-c", _NEW_VERSION_INPUTS],
                              input=json.dumps(before["patients"]),
                              env=dict(env, PYTHONPATH=str(ROOT)), capture_output=True,
                              text=True, timeout=600)
-    assert volumes.returncode == 0, volumes.stderr[-3000:]
-    found = json.loads(volumes.stdout)
+    assert handed.returncode == 0, handed.stderr[-3000:]
+    found = json.loads(handed.stdout)
     assert found["upgraded"] == found["written"]
-    assert sum(isinstance(v, float) for vs in found["upgraded"].values() for v in vs) >= 4
+    assert sum(v.startswith("ArmInputs(") for _model, vs in found["upgraded"].values()
+               for v in vs) >= 4

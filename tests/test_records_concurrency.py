@@ -158,9 +158,14 @@ def _content(patient: Patient) -> dict:
 
 
 def test_imports_killed_at_random_moments_lose_nothing_printed(tmp_path):
-    """100 `awsapp import` processes, 4 at a time, each killed with SIGKILL after a seeded
-    random delay spread over an import's lifetime; every id printed must be in the
-    database with all its visits, and the database must pass integrity_check."""
+    """At least 100 `awsapp import` processes, 4 at a time, each killed with SIGKILL after a
+    seeded random delay spread over an import's lifetime; every id printed must be in the
+    database with all its visits, and the database must pass integrity_check.
+
+    An import's lifetime is measured first, and the machine's load may change it later
+    (in one CI run the warm-up's 1.7 s let 96 of 100 imports be killed before printing). So
+    the imports go in rounds of 25, and while the kills fall on one side only the delays
+    follow: longer while few printed, shorter while few were killed before printing."""
     rng = random.Random(14)
     files = []
     for k in range(70):
@@ -184,12 +189,25 @@ def test_imports_killed_at_random_moments_lose_nothing_printed(tmp_path):
         return path, out, err, proc.returncode, time.monotonic() - start  # clock: not asserted
 
     started = time.monotonic()  # clock: not asserted (printed only)
+    results = []
     with ThreadPoolExecutor(max_workers=4) as pool:  # an import's lifetime, 4 at a time
         lifetimes = [r[4] for r in pool.map(run, files[:4], [tmp_path / "warm.sqlite3"] * 4,
                                             [60] * 4)]
         lifetime = max(lifetimes)
-        delays = [rng.uniform(0, 1.2 * lifetime) for _ in imports]
-        results = list(pool.map(run, imports, [db_path] * len(imports), delays))
+        for first in range(0, 12 * 25, 25):
+            both_sides = (sum(1 for r in results if r[1]) >= 10 and
+                          sum(1 for r in results if not r[1]) >= 10)
+            if first >= len(imports) and both_sides:
+                break
+            chunk = [imports[i % len(imports)] for i in range(first, first + 25)]
+            delays = [rng.uniform(0, 1.2 * lifetime) for _ in chunk]
+            round_ = list(pool.map(run, chunk, [db_path] * len(chunk), delays))
+            results += round_
+            share = sum(1 for r in round_ if r[1]) / len(round_)
+            if share < 0.3 and sum(1 for r in results if r[1]) < 10:
+                lifetime *= 1.6
+            elif share > 0.7 and sum(1 for r in results if not r[1]) < 10:
+                lifetime /= 1.6
     elapsed = time.monotonic() - started  # clock: not asserted
 
     printed = [(path, int(out)) for path, out, _, _, _ in results if out]
