@@ -28,6 +28,7 @@ PY=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
 .venv/bin/python -m pip install -q -e ".[test,installer,cluster]"
-# numba compiles the engine's kernels into its cache once (about 40 s of one core),
-# so the first computation of a fresh checkout does not wait for them
-.venv/bin/python -c "from awsapp.engine.kernels import prepare; prepare()"
+# numba compiles the engine's kernels into its cache once (116 s of one core, measured
+# 2026-12-22), one process per core side by side, so the first computation of a fresh
+# checkout does not wait for them
+.venv/bin/python -m awsapp.engine.kernels

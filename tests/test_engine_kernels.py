@@ -141,3 +141,32 @@ def test_a_kernel_module_imported_first_still_uses_the_keyed_folder():
                           cwd=root, env={**env, "PYTHONPATH": str(root)}, timeout=300)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip() == "True"
+
+
+def test_the_shares_of_processes_hold_every_kernel_once_and_about_evenly():
+    from awsapp.engine.kernels import shares
+
+    for jobs in (1, 2, 3, 4, 40):
+        groups = shares(jobs)
+        assert sorted(i for g in groups for i in g) == list(range(len(KERNELS)))
+        assert len(groups) == min(jobs, len(KERNELS)) and all(groups)
+        loads = [sum(KERNELS[i][2] for i in g) for g in groups]
+        assert max(loads) - min(loads) <= max(weight for _, _, weight in KERNELS), jobs
+    assert shares(1) == [list(range(len(KERNELS)))]
+
+
+def test_a_process_of_its_own_leaves_its_share_in_the_cache(tmp_path):
+    """`python -m awsapp.engine.kernels --only ...` compiles its kernels into numba's cache
+    (here a fresh one), and a later process loads them without compiling; a kernel outside
+    the share is still to compile. (The three cheapest kernels: a second each.)"""
+    root = Path(__file__).resolve().parent.parent
+    env = {**os.environ, "PYTHONPATH": str(root), "NUMBA_CACHE_DIR": str(tmp_path)}
+    child = subprocess.run([sys.executable, "-m", "awsapp.engine.kernels", "--only", "3,4"],
+                           capture_output=True, text=True, cwd=root, env=env, timeout=300)
+    assert child.returncode == 0, child.stderr[-3000:]
+    code = ("from awsapp.engine.kernels import prepare\n"
+            "print(prepare(only=[3, 4]), prepare(only=[1]))")
+    later = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           cwd=root, env=env, timeout=300)
+    assert later.returncode == 0, later.stderr[-3000:]
+    assert later.stdout.split() == ["0", "1"]  # loaded both; compiled the one left out
