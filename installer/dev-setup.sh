@@ -27,7 +27,9 @@ fi
 PY=${PYTHON:-python3}
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
-.venv/bin/python -m pip install -q -e ".[test,installer,cluster]"
+# --no-compile: Python compiles a module when it is first imported; pip would compile all
+# 6 951 files of the environment ahead, half of the install's 104 s of CPU (measured)
+.venv/bin/python -m pip install -q --no-compile -e ".[test,installer,cluster]"
 # numba compiles the engine's kernels into its cache once (116 s of one core, measured
 # 2026-12-22), one process per core side by side, so the first computation of a fresh
 # checkout does not wait for them
