@@ -30,6 +30,11 @@ def pytest_configure(config):
             raise RuntimeError("Xvfb did not start for this test worker")
         os.environ["DISPLAY"] = f":{number}"
         atexit.register(server.terminate)
+    # as the window does (awsapp/gui/app.py): an X error is a line in the log, not exit(1)
+    # of the whole test process (CI lost workers so while VTK drew)
+    from awsapp.gui.x_errors import keep_running_on_x_errors
+
+    keep_running_on_x_errors()
 
 
 def pytest_collection_modifyitems(config, items):

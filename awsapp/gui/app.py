@@ -50,12 +50,13 @@ def run(argv: list[str] | None = None, path=None) -> int:
 
     from awsapp.paths import resource
 
-    from . import i18n
+    from . import i18n, x_errors
     from .engine_prep import EnginePreparation
     from .main_window import open_database
     from .report_job import remove_stale_folders
 
     app = QApplication.instance() or QApplication(list(argv or sys.argv[:1]))
+    x_errors.keep_running_on_x_errors()  # before the first 3-D view draws
     app.setApplicationName("AWS")
     app.setWindowIcon(QIcon(str(resource("icons", "awsapp.png"))))
     i18n.install(i18n.start_language())  # the setting, or AWS_LANG for this start
