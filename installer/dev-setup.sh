@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 DEB_PACKAGES="xvfb xauth libxcb-icccm4 libxcb-keysyms1 libxcb-image0 libxcb-render-util0
 libxcb-xinerama0 libxcb-xkb1 libxkbcommon-x11-0 libxcb-shape0 libxcb-randr0 libxcb-cursor0
-poppler-utils libgl1 libegl1 libegl-mesa0 fonts-dejavu-core postgresql"
+poppler-utils libgl1 libegl1 fonts-dejavu-core postgresql"
 
 missing=""
 for p in $DEB_PACKAGES; do

@@ -24,7 +24,6 @@ from PIL import Image
 from awsapp.engine.settings import Settings
 from awsapp.paths import resource
 
-from . import offscreen
 from .body import body_meshes, shoulder_complex_mesh
 from .mesh import cube_mesh, result_mesh
 from .targets import MISSED_COLOUR, REACHED_COLOUR, Marker, Targets, legend_face, target_markers
@@ -421,7 +420,8 @@ def render_pngs(scene: Scene, paths: dict, size: tuple[int, int] = (800, 600),
     """One PNG per view ({view: path}) from one off-screen window: the scene is populated
     and the shaders compiled once for all views."""
     width, height = int(size[0]), int(size[1])
-    plotter = offscreen.plotter((supersample * width, supersample * height))
+    plotter = pv.Plotter(off_screen=True,
+                         window_size=[supersample * width, supersample * height])
     out = {}
     try:
         populate(plotter, scene, built)

@@ -76,7 +76,8 @@ def render_panels(panels: list[Panel], body_result, folder: Path,
                   size_pt: tuple[float, float]) -> list[Path]:
     """One PNG per panel, exactly `size_pt` at PRINT_DPI, from one off-screen window: the
     body of `body_result`'s height, one camera for all, one crop box for all."""
-    from awsapp.envelope import offscreen
+    import pyvista as pv
+
     from awsapp.envelope.body import body_meshes
     from awsapp.envelope.scene import BODY_COLOUR, set_view, shaded
 
@@ -84,7 +85,7 @@ def render_panels(panels: list[Panel], body_result, folder: Path,
     big = tuple(int(round(v * OVERSCAN)) for v in size_px)
     body = {name: shaded(mesh, split_sharp_edges=True) for name, mesh in
             body_meshes(body_result.inputs.height_cm, body_result.settings.body).items()}
-    plotter = offscreen.plotter(big)
+    plotter = pv.Plotter(off_screen=True, window_size=list(big))
     raw = []
     try:
         plotter.ren_win.SetMultiSamples(0)  # depth peeling needs it off (envelope.scene)
