@@ -32,7 +32,7 @@ def pytest_configure(config):
         atexit.register(server.terminate)
     # as the window does (awsapp/gui/app.py): an X error is a line in the log, not exit(1)
     # of the whole test process (CI lost workers so while VTK drew)
-    from awsapp.gui.x_errors import keep_running_on_x_errors
+    from awsapp.x_errors import keep_running_on_x_errors
 
     keep_running_on_x_errors()
 

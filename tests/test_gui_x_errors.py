@@ -1,4 +1,4 @@
-"""An X protocol error is a line on stderr, not the end of the program (awsapp/gui/x_errors:
+"""An X protocol error is a line on stderr, not the end of the program (awsapp/x_errors.py:
 Xlib's default handler calls exit(1), which ended CI's test processes while VTK drew)."""
 
 import os
@@ -8,12 +8,14 @@ from pathlib import Path
 
 import pytest
 
+from awsapp import x_errors
+
 ROOT = Path(__file__).resolve().parent.parent
 # a real X error: destroying a window that does not exist (BadWindow), then waiting for the
 # server's answer, as VTK's GLX calls do
 PROVOKE = """
 import ctypes, sys
-from awsapp.gui import x_errors
+from awsapp import x_errors
 installed = x_errors.keep_running_on_x_errors() if sys.argv[1] == "handler" else None
 x = ctypes.CDLL("libX11.so.6")
 x.XOpenDisplay.restype = ctypes.c_void_p
@@ -48,8 +50,10 @@ def test_without_the_handler_xlib_ends_the_process_as_ci_saw():
     assert "X Error of failed request:  BadWindow" in proc.stderr
 
 
-def test_the_window_and_every_test_process_install_it():
-    from awsapp.gui import app, x_errors
+def test_the_window_the_print_process_and_every_test_process_install_it():
+    from awsapp.cli import report
+    from awsapp.gui import app
 
-    assert "keep_running_on_x_errors()" in Path(app.__file__).read_text()
+    for module in (app, report):
+        assert "keep_running_on_x_errors()" in Path(module.__file__).read_text(), module
     assert x_errors.keep_running_on_x_errors() == bool(os.environ.get("DISPLAY"))

@@ -68,8 +68,10 @@ def run(args) -> int:
     from awsapp.records.aws_file import PatientFileError, load_patient
     from awsapp.report.build import build_report
     from awsapp.report.strings import UnknownLanguage, strings_for
+    from awsapp.x_errors import keep_running_on_x_errors
 
     remove_stale_folders()  # those of a report killed before: they hold a patient's data
+    keep_running_on_x_errors()  # the pictures draw through X where there is a display
 
     try:
         strings_for(args.lang)

@@ -48,9 +48,10 @@ def run(argv: list[str] | None = None, path=None) -> int:
     from PySide6.QtGui import QIcon
     from PySide6.QtWidgets import QApplication
 
+    from awsapp import x_errors
     from awsapp.paths import resource
 
-    from . import i18n, x_errors
+    from . import i18n
     from .engine_prep import EnginePreparation
     from .main_window import open_database
     from .report_job import remove_stale_folders

@@ -1,11 +1,13 @@
 """An X protocol error is reported on stderr and the program goes on, instead of ending.
 
-VTK draws the window's 3-D view through Xlib and GLX. Xlib's default handler of an X error
-prints the request and calls `exit(1)`: the whole program ends at once, unsaved work and
-all, without Python's exit or a traceback. CI saw exactly that, a test process that ended
-with "X Error of failed request: BadAccess ... X_GLXMakeCurrent" (issue 31; the runs of
-2026-12-22). A failed X request spoils at most one picture or one clean-up, so the handler
-installed here writes one line and returns. Qt's own connection
+VTK draws the window's 3-D view, and the report's pictures where there is a display,
+through Xlib and GLX. Xlib's default handler of an X error prints the request and calls
+`exit(1)`: the whole program ends at once, unsaved work and all, without Python's exit or
+a traceback. CI saw exactly that, test processes that ended with "X Error of failed
+request: BadAccess ... X_GLXMakeCurrent" (issue 31): libglvnd refuses a GLX context to a
+thread whose current context is an EGL one, and VTK makes its window an EGL one when its
+connection to the X server fails. A failed X request spoils at most one picture or one
+clean-up, so the handler installed here writes one line and returns. Qt's own connection
 (xcb) has handlers of its own and is not affected; a lost connection to the X server
 (Xlib's I/O error handler) still ends the program, as it must.
 """
