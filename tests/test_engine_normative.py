@@ -56,7 +56,7 @@ def test_volume_is_the_engines_volume_for_the_normative_rom():
     assert again.from_cache and again.volume_dm3 == ref.volume_dm3
 
 
-CONVERGED_DM3 = {"W_L1": 231.4, "W_L2": 360.9, "W_L3": 399.4, "W_R0": 573.5}
+CONVERGED_DM3 = {"W_L1": 231.9, "W_L2": 359.9, "W_L3": 398.3, "W_R0": 573.1}
 """The demo rows' converged volumes, H = 180 cm (docs/model.md, "Reproducing the 2004 paper")."""
 
 

@@ -564,7 +564,6 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
                 level, level_bytes("continuum", prob.n0, level + 1, len(cells)))
         if level >= 1 and _stop(levels, st.rel_error) or not deeper:
             strata = C.Strata(inner_by_level, cells, level, prob.n0)
-            surface_masks = masks
             runner.check()
             mc = C.stratified_volume(runner, test, origin, h, strata, masks, inner_cm3,
                                      1000 + level, prob.span(level), st.rel_error)
@@ -596,7 +595,7 @@ def _continuum(prob: _Problem, runner: _Runner) -> VolumeResult:
     inner_share = mc.shares.get("inner", 1.0)
     for lv, c in enumerate(inner_by_level):
         _deposit(frac, c, lv, display, np.full(len(c), inner_share))
-    corners = C.midway_share(surface_masks)
+    corners = C.midway_share(masks)
     surface_cm3 = estimate - inner_share * inner_cm3
     if len(corners) and corners.sum() > 0:
         corners = np.minimum(1.0, corners * max(surface_cm3, 0.0) / (corners.sum() * h ** 3))
