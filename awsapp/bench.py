@@ -215,14 +215,6 @@ def cold_report() -> dict:
     return report
 
 
-def _print_cold(report: dict) -> None:
-    for key, label in (("simplified", "simplified"), ("sc", "shoulder complex")):
-        print(f"{'first compute, fresh install, ' + label:52s} "
-              f"{report[f'cold_first_compute_{key}_s']:8.1f} s   "
-              f"(CPU {report[f'cold_first_compute_{key}_cpu_s']:.1f} s, peak "
-              f"{report[f'cold_first_compute_{key}_peak_mb']:.0f} MB)")
-
-
 def _training_as_the_window_does(arm: ArmInputs) -> tuple[float, float]:
     """"Which motion to train" as the window runs it, nothing cached: the row's own result is
     there already, the papers' estimates come first. Returns the seconds to the first
@@ -310,91 +302,142 @@ def batch_report() -> dict:
             "cpu_count": os.cpu_count()}
 
 
-def run_benchmark(as_json: bool = False, repeat: int = 5, only_batch: bool = False,
-                  only_cold: bool = False) -> int:
-    if only_batch or only_cold:
-        report = batch_report() if only_batch else {**cold_report(),
-                                                    "cpu_count": os.cpu_count()}
-        if as_json:
-            print(json.dumps(report))
-        elif only_cold:
-            _print_cold(report)
-        else:
-            for rows in (100, 1000):
-                print(f"{f'batch of {rows:,} mixed rows, default settings'.replace(',', ' '):52s}"
-                      f" {report[f'batch_{rows}_rows_s']:8.1f} s")
-        return 0
-    healthy = _arm(HEALTHY, side="right")
-    sheet = [_arm(row[1:]) for row in TABLE_1] + [healthy]
-    compute(healthy, PAPER_SETTINGS, cache=None)  # compile / load the kernels
-    compute(healthy, PRECISE_SETTINGS, cache=None)
+def _line(label: str, value: str) -> str:
+    return f"{label:52s} {value}"
+
+
+def _ms(seconds: float, volume: float | None = None) -> str:
+    tail = f"  {volume:7.1f} dm³" if volume is not None else ""
+    return f"{seconds * 1000:8.1f} ms{tail}"
+
+
+def _healthy() -> ArmInputs:
+    return _arm(HEALTHY, side="right")
+
+
+def _sheet() -> list[ArmInputs]:
+    return [_arm(row[1:]) for row in TABLE_1] + [_healthy()]
+
+
+def part_paper(repeat: int) -> tuple[dict, list[str]]:
+    """The healthy arm at the papers' settings, both models."""
+    healthy = _healthy()
+    compute(healthy, PAPER_SETTINGS, cache=None)  # load the kernels
     compute(healthy, SC_PAPER_SETTINGS, cache=None)
-    compute(healthy, SC_PRECISE_SETTINGS, cache=None)
     paper_s, paper = _median_time(lambda: compute(healthy, PAPER_SETTINGS, cache=None), repeat)
     sc_s, sc = _median_time(lambda: compute(healthy, SC_PAPER_SETTINGS, cache=None), repeat)
-    precise_s, precise = _median_time(lambda: compute(healthy, PRECISE_SETTINGS, cache=None),
-                                      max(3, repeat // 2))
-    sc_precise_s, sc_precise = _median_time(
-        lambda: compute(healthy, SC_PRECISE_SETTINGS, cache=None), max(3, repeat // 2))
-    sheet_s, sheet_results = _median_time(
+    return ({"paper_settings_healthy_s": paper_s, "paper_settings_healthy_dm3": paper.volume_dm3,
+             "sc_paper_settings_healthy_s": sc_s, "sc_paper_settings_healthy_dm3": sc.volume_dm3},
+            [_line("healthy arm, paper settings (5°, ν 10 %)", _ms(paper_s, paper.volume_dm3)),
+             _line("healthy arm, shoulder complex, paper settings", _ms(sc_s, sc.volume_dm3))])
+
+
+def part_precise(repeat: int) -> tuple[dict, list[str]]:
+    """The healthy arm converged to ν = 1 %, both models (issue 28's precise goals)."""
+    healthy, report, lines = _healthy(), {}, []
+    for key, settings, label in (
+            ("precise_healthy", PRECISE_SETTINGS, "healthy arm, precise (ν 1 %)"),
+            ("sc_precise_healthy", SC_PRECISE_SETTINGS,
+             "healthy arm, shoulder complex, precise (ν 1 %)")):
+        compute(healthy, settings, cache=None)  # load the kernels
+        seconds, result = _median_time(lambda s=settings: compute(healthy, s, cache=None),
+                                       max(3, repeat // 2))
+        report.update({f"{key}_s": seconds, f"{key}_dm3": result.volume_dm3,
+                       f"{key}_error_dm3": result.error_dm3})
+        lines.append(_line(label, _ms(seconds, result.volume_dm3)))
+    return report, lines
+
+
+def part_sheet(repeat: int) -> tuple[dict, list[str]]:
+    """The 2004 sheet's three visits and the healthy arm at the papers' settings."""
+    sheet = _sheet()
+    compute(sheet[0], PAPER_SETTINGS, cache=None)  # load the kernels
+    seconds, results = _median_time(
         lambda: [compute(a, PAPER_SETTINGS, cache=None) for a in sheet], max(3, repeat // 2))
-    plain_s, plain_volume = _median_time(lambda: plain_numpy_volume(healthy, PAPER_SETTINGS), 1)
-    # "Which motion to train" for the first visit, default settings, nothing cached: the
-    # visit and its eight variants (one run: it takes seconds)
-    training_s, gains = _median_time(
-        lambda: training_gains(sheet[0], Settings(), compute_fn=partial(compute, cache=None)), 1)
-    first_s, window_s = _training_as_the_window_does(sheet[0])
-    measured_s, agreement = _measured_case(paper)
-    report = {
-        "paper_settings_healthy_s": paper_s,
-        "paper_settings_healthy_dm3": paper.volume_dm3,
-        "sc_paper_settings_healthy_s": sc_s,
-        "sc_paper_settings_healthy_dm3": sc.volume_dm3,
-        "precise_healthy_s": precise_s,
-        "precise_healthy_dm3": precise.volume_dm3,
-        "precise_healthy_error_dm3": precise.error_dm3,
-        "sc_precise_healthy_s": sc_precise_s,
-        "sc_precise_healthy_dm3": sc_precise.volume_dm3,
-        "sc_precise_healthy_error_dm3": sc_precise.error_dm3,
-        "sheet_s": sheet_s,
-        "sheet_dm3": [r.volume_dm3 for r in sheet_results],
-        "plain_numpy_s": plain_s,
-        "plain_numpy_dm3": plain_volume,
-        "speedup_vs_plain": plain_s / paper_s,
-        "training_gains_cold_s": training_s,
-        "training_gains_top": gains[0].text,
-        "training_first_answer_s": first_s,
-        "training_window_s": window_s,
-        "measured_100k_s": measured_s,
-        "measured_100k_inside_share": agreement["inside_share"],
-        "cold_start_cached_s": first_compute(fresh_kernels=False)["s"],
-        **cold_report(),
-        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
-        "cpu_count": os.cpu_count(),
-    }
+    return ({"sheet_s": seconds, "sheet_dm3": [r.volume_dm3 for r in results]},
+            [_line("whole sheet (3 visits + healthy), paper settings", _ms(seconds))])
+
+
+def part_plain(repeat: int) -> tuple[dict, list[str]]:
+    """The plain-numpy baseline, and the engine timed right before it in this process, so
+    that the ratio holds on a noisy machine."""
+    healthy = _healthy()
+    compute(healthy, PAPER_SETTINGS, cache=None)  # load the kernels
+    engine_s, _ = _median_time(lambda: compute(healthy, PAPER_SETTINGS, cache=None), repeat)
+    plain_s, volume = _median_time(lambda: plain_numpy_volume(healthy, PAPER_SETTINGS), 1)
+    return ({"plain_numpy_s": plain_s, "plain_numpy_dm3": volume,
+             "speedup_vs_plain": plain_s / engine_s},
+            [_line("plain numpy, healthy arm, paper settings", _ms(plain_s, volume)),
+             _line("speed-up over plain numpy", f"{plain_s / engine_s:8.0f} x")])
+
+
+def part_training(repeat: int) -> tuple[dict, list[str]]:
+    """"Which motion to train" for the first visit, default settings, nothing cached: the
+    visit and its eight variants in one run (it takes seconds), then as the window runs it."""
+    first_visit = _sheet()[0]
+    seconds, gains = _median_time(lambda: training_gains(
+        first_visit, Settings(), compute_fn=partial(compute, cache=None)), 1)
+    first_s, window_s = _training_as_the_window_does(first_visit)
+    return ({"training_gains_cold_s": seconds, "training_gains_top": gains[0].text,
+             "training_first_answer_s": first_s, "training_window_s": window_s},
+            [_line("training gains, cold (V1, default settings)",
+                   f"{seconds:8.1f} s   {gains[0].text}"),
+             _line("training, as the window: first estimate / converged",
+                   f"{first_s:8.1f} s / {window_s:.1f} s")])
+
+
+def part_measured(repeat: int) -> tuple[dict, list[str]]:
+    """compare_measured of 100 000 of the healthy arm's own wrist points."""
+    seconds, agreement = _measured_case(compute(_healthy(), PAPER_SETTINGS, cache=None))
+    return ({"measured_100k_s": seconds,
+             "measured_100k_inside_share": agreement["inside_share"]},
+            [_line("measured reach, 100 000 own wrist points (healthy)",
+                   f"{seconds:8.1f} s   inside {100 * agreement['inside_share']:.1f} %")])
+
+
+def part_cold(repeat: int) -> tuple[dict, list[str]]:
+    """A new process's first result, kernels cached, then a fresh install's of each model."""
+    report = {"cold_start_cached_s": first_compute(fresh_kernels=False)["s"], **cold_report()}
+    lines = [_line("cold start, kernels cached", f"{report['cold_start_cached_s']:8.1f} s")]
+    for key, label in (("simplified", "simplified"), ("sc", "shoulder complex")):
+        lines.append(_line(f"first compute, fresh install, {label}",
+                           f"{report[f'cold_first_compute_{key}_s']:8.1f} s   "
+                           f"(CPU {report[f'cold_first_compute_{key}_cpu_s']:.1f} s, peak "
+                           f"{report[f'cold_first_compute_{key}_peak_mb']:.0f} MB)"))
+    return report, lines
+
+
+def part_batch(repeat: int) -> tuple[dict, list[str]]:
+    """`awsapp batch` of 100 and of 1 000 mixed rows (issue 28's goal: 1 000 in 60 s)."""
+    report = batch_report()
+    return report, [_line(f"batch of {rows:,} mixed rows, default settings".replace(",", " "),
+                          f"{report[f'batch_{rows}_rows_s']:8.1f} s") for rows in (100, 1000)]
+
+
+PARTS = {"paper": part_paper, "precise": part_precise, "sheet": part_sheet,
+         "plain": part_plain, "training": part_training, "measured": part_measured,
+         "cold": part_cold, "batch": part_batch}
+"""What `bench --only NAME,...` can run, in the order the full bench prints them."""
+FULL_BENCH = ("paper", "precise", "sheet", "plain", "training", "measured", "cold")
+"""The parts a plain `bench` runs: the batch's 1 000 rows take long enough to be asked for."""
+
+
+def run_benchmark(parts=FULL_BENCH, as_json: bool = False, repeat: int = 5) -> int:
+    """Run the named parts (PARTS) in PARTS' order and print their keys, with the peak
+    memory and the number of cores."""
+    unknown = [name for name in parts if name not in PARTS]
+    if unknown:
+        raise ValueError(f"no bench part {', '.join(unknown)}: the parts are "
+                         f"{', '.join(PARTS)}")
+    report, lines = {}, []
+    for name in (name for name in PARTS if name in parts):
+        keys, printed = PARTS[name](repeat)
+        report.update(keys)
+        lines += printed
+    report["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    report["cpu_count"] = os.cpu_count()
     if as_json:
         print(json.dumps(report))
-        return 0
-    rows = [
-        ("healthy arm, paper settings (5°, ν 10 %)", paper_s, paper.volume_dm3),
-        ("healthy arm, shoulder complex, paper settings", sc_s, sc.volume_dm3),
-        ("healthy arm, precise (ν 1 %)", precise_s, precise.volume_dm3),
-        ("healthy arm, shoulder complex, precise (ν 1 %)", sc_precise_s,
-         sc_precise.volume_dm3),
-        ("whole sheet (3 visits + healthy), paper settings", sheet_s, None),
-        ("plain numpy, healthy arm, paper settings", plain_s, plain_volume),
-    ]
-    for label, seconds, volume in rows:
-        tail = f"  {volume:7.1f} dm³" if volume is not None else ""
-        print(f"{label:52s} {seconds * 1000:8.1f} ms{tail}")
-    print(f"{'speed-up over plain numpy':52s} {report['speedup_vs_plain']:8.0f} x")
-    print(f"{'training gains, cold (V1, default settings)':52s} {training_s:8.1f} s   "
-          f"{gains[0].text}")
-    print(f"{'training, as the window: first estimate / converged':52s} {first_s:8.1f} s / "
-          f"{window_s:.1f} s")
-    print(f"{'measured reach, 100 000 own wrist points (healthy)':52s} {measured_s:8.1f} s   "
-          f"inside {100 * agreement['inside_share']:.1f} %")
-    print(f"{'cold start, kernels cached':52s} {report['cold_start_cached_s']:8.1f} s")
-    _print_cold(report)
-    print(f"{'peak memory':52s} {report['peak_rss_mb']:8.0f} MB")
+    else:
+        print("\n".join(lines + [_line("peak memory", f"{report['peak_rss_mb']:8.0f} MB")]))
     return 0

@@ -1,6 +1,7 @@
-"""`awsapp bench [--server URL | --gui] [--json]`: speed and memory of the engine, with
---server the clinic register's scale figures (awsapp.bench_server), with --gui the window's
-event-loop gaps (awsapp.bench_gui)."""
+"""`awsapp bench [--only PART,... | --batch | --cold | --server URL | --gui] [--json]`: speed
+and memory of the engine (awsapp.bench.PARTS; --only runs some of its parts), with --server
+the clinic register's scale figures (awsapp.bench_server), with --gui the window's event-loop
+gaps (awsapp.bench_gui)."""
 
 from __future__ import annotations
 
@@ -17,11 +18,15 @@ def add_parser(sub) -> None:
                    help="time the window instead: the event-loop gaps while a visit is "
                         "typed, the language switched and a patient opened (needs a display, "
                         "e.g. xvfb-run -a)")
-    p.add_argument("--batch", action="store_true",
-                   help="only the cohort line: 1 000 mixed rows through `awsapp batch`")
+    p.add_argument("--only", metavar="PART,...",
+                   help="only these parts of the engine's bench, comma-separated: "
+                        "paper, precise, sheet, plain, training, measured, cold, batch "
+                        "(batch is not in the full bench: 1 100 mixed rows take a while)")
+    p.add_argument("--batch", action="store_true", help="the same as --only batch: 100 and "
+                                                         "1 000 mixed rows through `awsapp batch`")
     p.add_argument("--cold", action="store_true",
-                   help="only the fresh install's first result of each model: a new process, "
-                        "empty kernel and result caches (numba compiles every kernel)")
+                   help="the same as --only cold: a fresh install's first result of each "
+                        "model, a new process with empty kernel and result caches")
     p.add_argument("--json", action="store_true")
     p.set_defaults(run=run)
 
@@ -39,9 +44,15 @@ def run(args) -> int:
         print_report(report, args.json)
         return 0
     if args.server is None:
-        from awsapp.bench import run_benchmark
+        from awsapp.bench import FULL_BENCH, PARTS, run_benchmark
 
-        return run_benchmark(as_json=args.json, only_batch=args.batch, only_cold=args.cold)
+        parts = [name.strip() for name in (args.only or "").split(",") if name.strip()]
+        parts += ["batch"] * args.batch + ["cold"] * args.cold
+        unknown = [name for name in parts if name not in PARTS]
+        if unknown:
+            raise UsageError(f"no bench part {', '.join(unknown)}; the parts are "
+                             f"{', '.join(PARTS)}")
+        return run_benchmark(parts or FULL_BENCH, as_json=args.json)
     from awsapp.bench_server import print_report, run_server_bench
     from awsapp.records.storage import is_server_target
     from awsapp.records.store import DatabaseError

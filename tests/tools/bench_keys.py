@@ -1,7 +1,8 @@
 """The bench's batch_N_rows_s, precise_healthy_s and sc_precise_healthy_s keys alone, with
 awsapp.bench's own functions, plus the CPU seconds behind them (the batch's: its worker
-processes and this one, per row). `bench --batch` also runs 1 000 rows, which takes the
-better part of an hour today (issue 28).
+processes and this one, per row), which `bench --only precise` does not give, for any
+number of rows (`bench --only batch` runs 100 and 1 000, the better part of an hour today,
+issue 28).
 
     PYTHONPATH=. python tests/tools/bench_keys.py [ROWS]   # ROWS default 100
 """
