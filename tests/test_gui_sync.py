@@ -7,16 +7,17 @@ from __future__ import annotations
 import datetime as dt
 
 from PySide6.QtCore import QPoint, Qt
-from PySide6.QtWidgets import QDialog
+from PySide6.QtWidgets import QDialog, QPushButton
 
 from awsapp import preferences
 from awsapp.gui import sync_dialog
+from awsapp.gui.patients import PatientListDialog
 from awsapp.gui.sync_dialog import ConflictDialog, SyncDialog
 from awsapp.gui.tasks import Lane
 from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
 from awsapp.records.sync import conflicts, server_key, sync
-from tests.gui_support import close_window, make_window
+from tests.gui_support import close_window, focus, make_window
 
 
 def _patient(name: str, *flexions: float) -> Patient:
@@ -36,6 +37,22 @@ def _dialog(qtbot, laptop) -> SyncDialog:
 
 def _press(qtbot, button) -> None:
     qtbot.mouseClick(button, Qt.MouseButton.LeftButton, pos=QPoint(8, button.height() // 2))
+
+
+def _changed_on_both_sides(a, b, server, key) -> None:
+    """Ana Novak, synced to both laptops, then changed on each: flexion 105° on `a`, a new
+    surname and 110° at the clinic (`b`, synced). `a`'s next sync finds the conflict."""
+    a.save_patient(_patient("Ana Novak", 100.0))
+    sync(a, server, server_key=key)
+    sync(b, server, server_key=key)
+    mine = a.load_patient(a.list_patients()[0].id)
+    mine.visits[0].flexion = 105.0  # corrected on this laptop
+    a.save_patient(mine)
+    theirs = b.load_patient(b.list_patients()[0].id)
+    theirs.name = "Ana Novak-Kos"  # at the clinic: a new surname and a corrected visit
+    theirs.visits[0].flexion = 110.0
+    b.save_patient(theirs)
+    sync(b, server, server_key=key)
 
 
 def test_typing_the_server_and_pressing_synchronise_sends_the_patients(qtbot, db, tmp_path):
@@ -75,17 +92,7 @@ def test_a_conflict_is_settled_by_choosing_the_header_and_the_visits(qtbot, tmp_
     key = server_key(str(server_file))
     with Database(tmp_path / "a.sqlite3") as a, Database(tmp_path / "b.sqlite3") as b, \
             Database(server_file) as server:
-        a.save_patient(_patient("Ana Novak", 100.0))
-        sync(a, server, server_key=key)
-        sync(b, server, server_key=key)
-        mine = a.load_patient(a.list_patients()[0].id)
-        mine.visits[0].flexion = 105.0  # corrected on this laptop
-        a.save_patient(mine)
-        theirs = b.load_patient(b.list_patients()[0].id)
-        theirs.name = "Ana Novak-Kos"  # at the clinic: a new surname and a corrected visit
-        theirs.visits[0].flexion = 110.0
-        b.save_patient(theirs)
-        sync(b, server, server_key=key)
+        _changed_on_both_sides(a, b, server, key)
         dialog = _dialog(qtbot, a)
         dialog.server.setText(str(server_file))
         with qtbot.waitSignal(dialog.synced, timeout=120_000):
@@ -108,6 +115,67 @@ def test_a_conflict_is_settled_by_choosing_the_header_and_the_visits(qtbot, tmp_
         assert sync(a, server, server_key=key).pushed == 1
         stored = server.load_patient(server.list_patients()[0].id)
         assert stored.name == "Ana Novak-Kos" and stored.visits[0].flexion == 105.0
+
+
+def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, tmp_path,
+                                                                        monkeypatch):
+    """The server's version a sync kept beside the laptop's cannot be saved (records
+    ConflictCopyError), so the window takes no keystroke, choice or Save for it, says why,
+    and keeps doing so after a language switch; the laptop's own version stays editable."""
+    server_file = tmp_path / "clinic.sqlite3"
+    key = server_key(str(server_file))
+    a = Database(tmp_path / "a.sqlite3")  # this laptop's, open while its window is
+    with Database(tmp_path / "b.sqlite3") as b, Database(server_file) as server:
+        _changed_on_both_sides(a, b, server, key)
+        assert sync(a, server, server_key=key).conflicts == 1
+    [copy] = [s for s in a.list_patients() if s.conflict_copy]
+    [own] = [s for s in a.list_patients() if not s.conflict_copy]
+    assert a.is_conflict_copy(copy.id) and not a.is_conflict_copy(own.id)
+    listed = PatientListDialog(a)
+    qtbot.addWidget(listed)
+    texts = [listed.list.item(i).text() for i in range(listed.list.count())]
+    assert sorted(t.endswith("(the clinic's version, in conflict)") for t in texts) == \
+        [False, True]
+    stored = a.load_patient(copy.id)
+    w = make_window(qtbot, stored, db=a)
+    try:
+        assert w.read_only_hint_action.isVisible()
+        cell, name = w.table.visits[0].edits["flexion"], w.header.name
+        for edit, typed in ((cell, "5"), (name, "x")):
+            focus(qtbot, edit)
+            qtbot.keyClicks(edit, typed)
+        assert cell.text() == "110" and name.text() == "Ana Novak-Kos"
+        assert cell.isReadOnly() and not w.arm.model.isEnabled()
+        assert not w.table.visits[0].mode.isEnabled()
+        assert not w.add_row_button.isEnabled() and not w.act_import_measured.isEnabled()
+        w.act_save.trigger()
+        assert w.statusBar().currentMessage().startswith(
+            "Read-only: this is the clinic server's version of the patient")
+        assert not w.session.dirty and not w.save_warning.isVisible()
+        assert a.load_patient(copy.id).revision == stored.revision
+
+        w.set_language("sl")
+        assert w.read_only_hint_action.isVisible()
+        assert w.table.visits[0].edits["flexion"].isReadOnly() and not w.arm.model.isEnabled()
+        w.set_language("en")
+
+        opened = []
+        monkeypatch.setattr(SyncDialog, "exec", lambda dialog: opened.append(dialog) or 0)
+        settle = w.read_only_hint.findChild(QPushButton, "read_only_settle")
+        _press(qtbot, settle)
+        assert len(opened) == 1
+
+        w.load_patient(a.load_patient(own.id))
+        assert not w.read_only_hint_action.isVisible()
+        cell = w.table.visits[0].edits["flexion"]
+        assert not cell.isReadOnly() and w.arm.model.isEnabled() and w.add_row_button.isEnabled()
+        focus(qtbot, cell)
+        cell.selectAll()
+        qtbot.keyClicks(cell, "107")
+        assert w.editor.document.patient.visits[0].flexion == 107.0
+    finally:
+        close_window(w)
+        a.close()
 
 
 def test_the_sheet_shows_a_patient_the_sync_brought(qtbot, db, tmp_path):

@@ -17,7 +17,8 @@ This module is the shell: the sheet's form and its wiring. Each other concern is
 of its own, mixed into the window (docs/architecture.md): the actions, menus and status bar
 (`window_actions`), which rows are drawn and compared (`row_follower`), the guard over
 unsaved edits (`unsaved_guard`), opening patients (`patient_opening`), the tabs and the 3-D
-view's layers (`row_panels`) and the language switch (`window_language`).
+view's layers (`row_panels`), the language switch (`window_language`) and the read-only
+sheet of a conflict copy (`read_only`).
 """
 
 from __future__ import annotations
@@ -49,6 +50,7 @@ from .header import ArmLine, HeaderForm, side_text
 from .jobs import RowOutcome
 from .measured import MeasuredBox
 from .patient_opening import PatientOpening
+from .read_only import ReadOnlyCopy
 from .report_job import ReportJob
 from .results import RowResults
 from .rom_table import RomTable
@@ -79,7 +81,7 @@ def open_database() -> tuple[Database | None, str]:
 
 
 class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPanels,
-                 LanguageSwitch, QMainWindow):
+                 LanguageSwitch, ReadOnlyCopy, QMainWindow):
     report_ready = Signal(str)  # path of a freshly made PDF report
 
     def __init__(self, patient: Patient | None = None, db: Database | None = None,
@@ -300,7 +302,7 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
         self._measured.clear()
         self._measured_drawn.clear()
         self.session.load(patient)
-        self.editor.load(patient)
+        self.editor.load(patient, self._read_only_reason(patient))
         self._show_save_state()
         self._show_demo_hint()
         self.header.load(patient)
@@ -318,6 +320,7 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
         self.table.set_reference(self.results.reference_key())
         self._refresh_row_keys()
         self._show_view_choice()
+        self._show_read_only()
         self._start_rows()
 
     def _start_rows(self) -> None:

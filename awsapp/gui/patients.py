@@ -79,6 +79,8 @@ class PatientListDialog(QDialog):
             else:
                 text = self.tr("{name}   {number}   — no visit yet").format(
                     name=name, number=s.register_number)
+            if s.conflict_copy:  # opened read-only (gui.read_only) until settled
+                text += "   " + self.tr("(the clinic's version, in conflict)")
             item = QListWidgetItem(text)
             item.setData(Qt.ItemDataRole.UserRole, s.id)
             self.list.addItem(item)

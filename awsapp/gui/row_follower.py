@@ -47,19 +47,18 @@ class RowFollower:
         and the sheet no longer leads until "Follow the sheet" is ticked again."""
         self._keep_view_choice()
         self.controls.set_following(False)
-        self.session.edited()
         self.autosave()
 
     def _keep_view_choice(self) -> None:
         """The rows drawn and compared now become the patient's own choice."""
         self.editor.push(self.editor.document.view_choice(
-            {"rows": self.controls.selected(), "compare": list(self.comparison.keys())}))
+            {"rows": self.controls.selected(), "compare": list(self.comparison.keys())}),
+            quiet=True)
 
     def _follow_toggled(self, following: bool) -> None:
         if following:
-            self.editor.push(self.editor.document.view_choice(None))
+            self.editor.push(self.editor.document.view_choice(None), quiet=True)
             self._follow_sheet()
-            self.session.edited()
             self.autosave()
         else:
             self._user_picked()

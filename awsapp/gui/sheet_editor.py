@@ -60,11 +60,14 @@ class SheetEditor(QObject):
         self.undo = QUndoStack(self)
         self.document = PatientDocument(Patient())
         self._replaying = False
+        self.read_only: str | None = None  # why the document takes no edit (load), or None
         self.header = self.arm = self.table = None
 
-    def load(self, patient: Patient) -> None:
-        """Another patient: a new document, and nothing to undo."""
+    def load(self, patient: Patient, read_only: str | None = None) -> None:
+        """Another patient: a new document, and nothing to undo. With `read_only` (why, in
+        one line: a conflict copy) no change reaches the document."""
         self.document = PatientDocument(patient)
+        self.read_only = read_only
         self.undo.clear()
 
     def attach(self, header, arm, table) -> None:
@@ -91,10 +94,15 @@ class SheetEditor(QObject):
     def choose(self, target: str, name: str, value) -> None:
         self.push(self.document.choice(target, name, value))
 
-    def push(self, change: Change, merge: tuple | None = None) -> None:
+    def push(self, change: Change, merge: tuple | None = None, quiet: bool = False) -> None:
         """Apply a change as one step of the undo stack (nothing if it changes nothing, or
-        if it is the widgets' echo of an undo being shown)."""
+        if it is the widgets' echo of an undo being shown). A read-only document refuses
+        it, in one line unless `quiet` (the view's choice of rows: looking is allowed)."""
         if self._replaying or not self.document.changes(change):
+            return
+        if self.read_only is not None:
+            if not quiet:
+                self.refused.emit(self.read_only)
             return
         self.undo.push(EditCommand(self, change, merge))  # merged into the last, or its own
         self.edited.emit(change.target)

@@ -111,7 +111,10 @@ class UnsavedGuard:
         self._show_title()
 
     def save_patient(self) -> None:
-        """File ▸ Save: store now, and say how it went."""
+        """File ▸ Save: store now, and say how it went (a read-only copy: why not)."""
+        if self.editor.read_only is not None:
+            self.statusBar().showMessage(self.editor.read_only, 10000)
+            return
         self.session.edited()
         result = self.autosave(ask=False)
         if result.status is SaveStatus.CONFLICT:

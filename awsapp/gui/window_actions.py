@@ -201,6 +201,7 @@ class WindowActions:
         # in the toolbar, it takes no room from the sheet; a toolbar shows or hides a widget
         # through its action
         self.demo_hint_action = bar.addWidget(self._build_demo_hint())
+        self.read_only_hint_action = bar.addWidget(self._build_read_only_hint())
 
     def _action(self, spec: WindowAction) -> QAction:
         """One action of the table: its text, tip and shortcut in the interface language,

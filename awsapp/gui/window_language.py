@@ -44,6 +44,7 @@ class LanguageSwitch:
         self._show_demo_hint()
         self.table.set_row_count(rows)
         self._restore_form(state)
+        self._show_read_only()
         for row in self.table.rows():  # no widget holds it: the document does
             row.measured = self.editor.document.row(row.key).measured
         self.results.settings = self._sheet_settings()

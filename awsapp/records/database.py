@@ -254,6 +254,13 @@ class Database(PatientStore):
                               (patient_id,)).fetchone()[0]:
             raise ConflictCopyError(patient_id)
 
+    @reported_as("The patient could not be looked up")
+    def is_conflict_copy(self, patient_id: int) -> bool:
+        with self._lock:
+            row = self._conn.execute("SELECT conflict_of IS NOT NULL FROM patients "
+                                     "WHERE id = ?", (patient_id,)).fetchone()
+        return bool(row and row[0])
+
     def _write(self, row_id: int | None, values: dict, revision: int, checked: Patient) -> int:
         """Insert (row_id None) or replace the patient row and all its rows, inside the
         caller's transaction; returns the row id."""
@@ -322,14 +329,15 @@ class Database(PatientStore):
             where += (" AND (instr(aws_fold(p.name), ?) > 0"
                       " OR instr(aws_fold(p.register_number), ?) > 0)")
             params += [fold(search.strip())] * 2
-        sql = f"""SELECT p.id, p.name, p.register_number, MAX(v.date) AS last, p.deleted_at
+        sql = f"""SELECT p.id, p.name, p.register_number, MAX(v.date) AS last, p.deleted_at,
+                         p.conflict_of IS NOT NULL
                   FROM patients p LEFT JOIN visits v ON v.patient_id = p.id
                   WHERE {where} GROUP BY p.id
                   ORDER BY last DESC NULLS LAST, aws_fold(p.name), p.id"""
         with self._lock:
             rows = self._conn.execute(sql, params).fetchall()
-        return [PatientSummary(i, n, r, stored_date(last), stored_timestamp(deleted))
-                for i, n, r, last, deleted in rows]
+        return [PatientSummary(i, n, r, stored_date(last), stored_timestamp(deleted), bool(copy))
+                for i, n, r, last, deleted, copy in rows]
 
     @reported_as("The patient could not be moved to the trash")
     def delete_patient(self, patient_id: int) -> None:

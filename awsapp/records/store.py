@@ -96,6 +96,7 @@ class PatientSummary:
     register_number: str
     last_visit: dt.date | None
     deleted_at: dt.datetime | None = None
+    conflict_copy: bool = False  # the server's version kept by a sync (is_conflict_copy)
 
 
 @dataclass(frozen=True)
@@ -177,6 +178,13 @@ class PatientStore:
     def list_deleted(self) -> list[PatientSummary]:
         """The trash: deleted patients that can still be restored."""
         return self._summaries("p.deleted_at IS NOT NULL", "")
+
+    def is_conflict_copy(self, patient_id: int) -> bool:
+        """Whether the patient is a conflict copy not yet settled: the server's version of a
+        patient changed on both sides, which a sync keeps beside the laptop's and which is
+        read-only until the therapist settles it (ConflictCopyError). Only a laptop's
+        database holds them; a clinic server never does."""
+        return False
 
     @reported_as("The patient could not be looked up")
     def id_of_uuid(self, uuid: str) -> int | None:

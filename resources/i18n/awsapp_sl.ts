@@ -1191,6 +1191,10 @@
         <translation>{name}   {number}   — še brez obiska</translation>
     </message>
     <message>
+        <source>(the clinic&apos;s version, in conflict)</source>
+        <translation>(različica ambulante, v sporu)</translation>
+    </message>
+    <message>
         <source>Delete</source>
         <translation>Izbriši</translation>
     </message>
@@ -1366,6 +1370,25 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
     <message>
         <source>Keep both</source>
         <translation>Obdrži oba</translation>
+    </message>
+</context>
+<context>
+    <name>ReadOnlyCopy</name>
+    <message>
+        <source>Read-only: this is the clinic server&apos;s version of the patient, kept until the conflict is settled (File ▸ Synchronise with clinic…, Settle conflicts).</source>
+        <translation>Samo za branje: to je različica pacienta s strežnika ambulante, shranjena, dokler spor ni razrešen (Datoteka ▸ Uskladi z ambulanto…, Razreši spore).</translation>
+    </message>
+    <message>
+        <source>The clinic server&apos;s version of this patient, kept by a sync beside this laptop&apos;s: read-only until settled.</source>
+        <translation>Različica tega pacienta s strežnika ambulante, ki jo je uskladitev shranila poleg različice s tega prenosnika: samo za branje, dokler spor ni razrešen.</translation>
+    </message>
+    <message>
+        <source>Settle…</source>
+        <translation>Razreši…</translation>
+    </message>
+    <message>
+        <source>Synchronise with the clinic and settle the conflict</source>
+        <translation>Uskladi z ambulanto in razreši spor</translation>
     </message>
 </context>
 <context>
