@@ -16,7 +16,7 @@ from awsapp.gui.sync_dialog import ConflictDialog, SyncDialog
 from awsapp.gui.tasks import Lane
 from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
-from awsapp.records.sync import conflicts, server_key, sync
+from awsapp.records.sync import conflicts, resolve_conflict, server_key, sync
 from tests.gui_support import close_window, focus, make_window
 
 
@@ -121,7 +121,8 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
                                                                         monkeypatch):
     """The server's version a sync kept beside the laptop's cannot be saved (records
     ConflictCopyError), so the window takes no keystroke, choice or Save for it, says why,
-    and keeps doing so after a language switch; the laptop's own version stays editable."""
+    and keeps doing so after a language switch; once settled, the sheet shows the laptop's
+    patient as kept, editable."""
     server_file = tmp_path / "clinic.sqlite3"
     key = server_key(str(server_file))
     a = Database(tmp_path / "a.sqlite3")  # this laptop's, open while its window is
@@ -130,7 +131,8 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
         assert sync(a, server, server_key=key).conflicts == 1
     [copy] = [s for s in a.list_patients() if s.conflict_copy]
     [own] = [s for s in a.list_patients() if not s.conflict_copy]
-    assert a.is_conflict_copy(copy.id) and not a.is_conflict_copy(own.id)
+    assert a.conflict_copy_of(copy.id) == a.load_patient(own.id).uuid
+    assert a.conflict_copy_of(own.id) is None
     listed = PatientListDialog(a)
     qtbot.addWidget(listed)
     texts = [listed.list.item(i).text() for i in range(listed.list.count())]
@@ -146,6 +148,7 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
             qtbot.keyClicks(edit, typed)
         assert cell.text() == "110" and name.text() == "Ana Novak-Kos"
         assert cell.isReadOnly() and not w.arm.model.isEnabled()
+        assert not w.table.visits[0].date.calendar_action.isEnabled()
         assert not w.table.visits[0].mode.isEnabled()
         assert not w.add_row_button.isEnabled() and not w.act_import_measured.isEnabled()
         w.act_save.trigger()
@@ -163,12 +166,19 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
         monkeypatch.setattr(SyncDialog, "exec", lambda dialog: opened.append(dialog) or 0)
         settle = w.read_only_hint.findChild(QPushButton, "read_only_settle")
         _press(qtbot, settle)
-        assert len(opened) == 1
+        assert len(opened) == 1 and w.editor.read_only is not None  # nothing settled yet
 
-        w.load_patient(a.load_patient(own.id))
+        chosen = a.load_patient(own.id)  # what the settle dialog gives: the clinic's surname
+        chosen.name = "Ana Novak-Kos"
+        resolve_conflict(a, chosen.uuid, chosen)
+        w._after_sync()  # as the sync dialog's closing does
+        assert w.patient.id == own.id and w.header.name.text() == "Ana Novak-Kos"
+        assert w.statusBar().currentMessage() == ("The conflict is settled: this is the "
+                                                  "patient as kept")
         assert not w.read_only_hint_action.isVisible()
         cell = w.table.visits[0].edits["flexion"]
         assert not cell.isReadOnly() and w.arm.model.isEnabled() and w.add_row_button.isEnabled()
+        assert w.table.visits[0].date.calendar_action.isEnabled()
         focus(qtbot, cell)
         cell.selectAll()
         qtbot.keyClicks(cell, "107")

@@ -100,7 +100,7 @@ class PatientOpening:
     def _after_sync(self) -> None:
         """A sync (or a settled conflict) may have brought a newer version of the patient
         on the sheet: shown at once unless the form holds edits (their save will ask)."""
-        if self.patient.id is None or self.session.dirty:
+        if self.patient.id is None or self.session.dirty or self._settled_copy_shown():
             return
         try:
             stored = self.db.load_patient(self.patient.id)

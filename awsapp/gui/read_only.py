@@ -10,26 +10,64 @@ widgets, built there."""
 
 from __future__ import annotations
 
-from PySide6.QtWidgets import QComboBox, QFrame, QHBoxLayout, QLabel, QLineEdit, QPushButton
+from PySide6.QtGui import QPalette
+from PySide6.QtWidgets import (
+    QApplication,
+    QComboBox,
+    QFrame,
+    QHBoxLayout,
+    QLabel,
+    QLineEdit,
+    QPushButton,
+)
 
 from awsapp.records.patient import Patient
 from awsapp.records.store import DatabaseError
+
+from .fields import DateEdit
+
+
+def conflict_copy_of(db, patient: Patient) -> str | None:
+    """The uuid of the laptop's patient whose unsettled conflict copy `patient` is, or None.
+    A database that cannot say leaves the sheet editable: a save then reports the failure
+    as any other."""
+    if db is None or patient.id is None:
+        return None
+    try:
+        return db.conflict_copy_of(patient.id)
+    except DatabaseError:
+        return None
 
 
 class ReadOnlyCopy:
     def _read_only_reason(self, patient: Patient) -> str | None:
         """Why the patient takes no edit (one line, shown when an edit is refused), or
-        None. A database that cannot say leaves the sheet editable: its save then reports
-        the failure as any other."""
-        if self.db is None or patient.id is None:
-            return None
-        try:
-            copy = self.db.is_conflict_copy(patient.id)
-        except DatabaseError:
+        None; the patient a conflict copy belongs to is kept for when it is settled."""
+        self._copy_of = conflict_copy_of(self.db, patient)
+        if self._copy_of is None:
             return None
         return self.tr("Read-only: this is the clinic server's version of the patient, kept "
                        "until the conflict is settled (File ▸ Synchronise with clinic…, "
-                       "Settle conflicts).") if copy else None
+                       "Settle conflicts).")
+
+    def _settled_copy_shown(self) -> bool:
+        """After a sync: a conflict copy on the sheet that has been settled meanwhile (it
+        is in the trash now) gives way to the laptop's patient, which holds what was
+        chosen. True if the sheet changed."""
+        if self.editor.read_only is None or \
+                conflict_copy_of(self.db, self.patient) is not None:
+            return False
+        try:
+            settled_id = self.db.id_of_uuid(self._copy_of)
+            settled = self.db.load_patient(settled_id) if settled_id is not None else None
+        except (DatabaseError, LookupError):
+            return False
+        if settled is None:
+            return False
+        self.load_patient(settled)
+        self.statusBar().showMessage(self.tr("The conflict is settled: this is the patient "
+                                             "as kept"), 10000)
+        return True
 
     def _build_read_only_hint(self) -> QFrame:
         """The line beside the toolbar's buttons while a conflict copy is on the sheet."""
@@ -53,8 +91,20 @@ class ReadOnlyCopy:
         self.read_only_hint_action.setVisible(read_only)
         for part in (self.header, self.arm, self.table):
             for edit in part.findChildren(QLineEdit):
-                edit.setReadOnly(read_only)
+                _read_only_cell(edit, read_only)
             for combo in part.findChildren(QComboBox):
                 combo.setEnabled(not read_only)
         self.add_row_button.setEnabled(not read_only)
         self.act_import_measured.setEnabled(not read_only)
+
+
+def _read_only_cell(edit: QLineEdit, read_only: bool) -> None:
+    """A cell that takes no keystroke looks it: the window's grey behind its text (a wrong
+    value's red, a style sheet, stays above), and a date's calendar is off."""
+    edit.setReadOnly(read_only)
+    palette = QPalette(QApplication.palette(edit))
+    if read_only:
+        palette.setColor(QPalette.ColorRole.Base, palette.color(QPalette.ColorRole.Window))
+    edit.setPalette(palette)
+    if isinstance(edit, DateEdit):
+        edit.calendar_action.setEnabled(not read_only)

@@ -255,11 +255,11 @@ class Database(PatientStore):
             raise ConflictCopyError(patient_id)
 
     @reported_as("The patient could not be looked up")
-    def is_conflict_copy(self, patient_id: int) -> bool:
+    def conflict_copy_of(self, patient_id: int) -> str | None:
         with self._lock:
-            row = self._conn.execute("SELECT conflict_of IS NOT NULL FROM patients "
-                                     "WHERE id = ?", (patient_id,)).fetchone()
-        return bool(row and row[0])
+            row = self._conn.execute("SELECT conflict_of FROM patients WHERE id = ?",
+                                     (patient_id,)).fetchone()
+        return row[0] if row else None
 
     def _write(self, row_id: int | None, values: dict, revision: int, checked: Patient) -> int:
         """Insert (row_id None) or replace the patient row and all its rows, inside the

@@ -96,7 +96,7 @@ class PatientSummary:
     register_number: str
     last_visit: dt.date | None
     deleted_at: dt.datetime | None = None
-    conflict_copy: bool = False  # the server's version kept by a sync (is_conflict_copy)
+    conflict_copy: bool = False  # the server's version kept by a sync (conflict_copy_of)
 
 
 @dataclass(frozen=True)
@@ -179,12 +179,12 @@ class PatientStore:
         """The trash: deleted patients that can still be restored."""
         return self._summaries("p.deleted_at IS NOT NULL", "")
 
-    def is_conflict_copy(self, patient_id: int) -> bool:
-        """Whether the patient is a conflict copy not yet settled: the server's version of a
-        patient changed on both sides, which a sync keeps beside the laptop's and which is
-        read-only until the therapist settles it (ConflictCopyError). Only a laptop's
-        database holds them; a clinic server never does."""
-        return False
+    def conflict_copy_of(self, patient_id: int) -> str | None:
+        """The uuid of the laptop's patient whose conflict copy this is, None if it is none
+        (or is settled): the server's version of a patient changed on both sides, which a
+        sync keeps beside the laptop's and which is read-only until the therapist settles
+        it (ConflictCopyError). Only a laptop's database holds them; a server never does."""
+        return None
 
     @reported_as("The patient could not be looked up")
     def id_of_uuid(self, uuid: str) -> int | None:

@@ -1379,6 +1379,10 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
         <translation>Samo za branje: to je različica pacienta s strežnika ambulante, shranjena, dokler spor ni razrešen (Datoteka ▸ Uskladi z ambulanto…, Razreši spore).</translation>
     </message>
     <message>
+        <source>The conflict is settled: this is the patient as kept</source>
+        <translation>Spor je razrešen: to je pacient, kot je ohranjen</translation>
+    </message>
+    <message>
         <source>The clinic server&apos;s version of this patient, kept by a sync beside this laptop&apos;s: read-only until settled.</source>
         <translation>Različica tega pacienta s strežnika ambulante, ki jo je uskladitev shranila poleg različice s tega prenosnika: samo za branje, dokler spor ni razrešen.</translation>
     </message>
