@@ -151,6 +151,8 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
         assert not w.table.visits[0].date.calendar_action.isEnabled()
         assert not w.table.visits[0].mode.isEnabled()
         assert not w.add_row_button.isEnabled() and not w.act_import_measured.isEnabled()
+        assert not w.act_clear_row.isEnabled()
+        assert not w.table.visits[0].number.actions()[0].isEnabled()
         w.act_save.trigger()
         assert w.statusBar().currentMessage().startswith(
             "Read-only: this is the clinic server's version of the patient")

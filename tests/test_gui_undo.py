@@ -6,7 +6,7 @@ import datetime as dt
 
 from PySide6.QtCore import Qt
 
-from tests.gui_support import close_window, focus, make_window
+from tests.gui_support import WAIT_MS, close_window, focus, make_window
 from tests.test_gui_document import noted_patient
 
 CTRL = Qt.KeyboardModifier.ControlModifier
@@ -64,3 +64,40 @@ def test_undo_of_the_model_computes_with_the_old_one_again(qtbot, db_window):
     w.act_undo.trigger()
     assert combo.currentData() == before == w.current_patient().model
     assert w.results.settings.model == before
+
+
+def test_clear_row_empties_a_visit_in_one_step_that_undo_brings_back_whole(qtbot, db):
+    patient = noted_patient()
+    patient.visits[0].mode = "passive"
+    db.save_patient(patient)
+    [summary] = db.list_patients()
+    w = make_window(qtbot, db.load_patient(summary.id), db=db)
+    try:
+        row = w.table.visits[0]
+        qtbot.waitUntil(lambda: row.percent.text().endswith(" %"), timeout=WAIT_MS)
+        w.clear_focused_row()  # the cursor is in the header: nothing to clear
+        assert w.statusBar().currentMessage() == "Put the cursor in the row to clear first"
+        assert len(db.load_patient(summary.id).visits) == 2
+        focus(qtbot, row.edits["abduction"])
+        w.act_clear_row.trigger()  # Edit ▸ Clear row
+        cells = [row.date, *row.edits.values(), row.notes]
+        assert [c.text() for c in cells] == [""] * len(cells)
+        assert row.mode.currentData() == "active" and row.result.text() == ""
+        assert row.percent.text() == ""  # no old % struck through either
+        stored = db.load_patient(summary.id)  # saved at once: the second visit is left
+        assert [v.notes for v in stored.visits] == ["did not come: flu"]
+        qtbot.keyClick(row.edits["abduction"], Qt.Key.Key_Z, CTRL)  # one step back, whole
+        assert row.notes.text() == "after the operation; pain at 60°"
+        assert row.mode.currentData() == "passive" and row.date.text() == "1.3.2024"
+        stored = db.load_patient(summary.id)
+        assert [(v.notes, v.mode) for v in stored.visits] == [
+            ("after the operation; pain at 60°", "passive"), ("did not come: flu", "active")]
+        assert stored.visits[0].flexion == patient.visits[0].flexion
+
+        second = w.table.visits[1]
+        second.number.actions()[0].trigger()  # "Clear this row" on its number
+        assert second.date.text() == "" and second.notes.text() == ""
+        assert [v.notes for v in db.load_patient(summary.id).visits] == [
+            "after the operation; pain at 60°"]
+    finally:
+        close_window(w)

@@ -356,6 +356,15 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
         self.session.edited()
         self.autosave()
 
+    def clear_focused_row(self) -> None:
+        """Edit ▸ Clear row: the row the cursor is in (its number's menu does the same)."""
+        row = self.table.row_with_focus()
+        if row is None:
+            self.statusBar().showMessage(self.tr("Put the cursor in the row to clear first"),
+                                         5000)
+            return
+        self.editor.clear_row(row.key)
+
     def _add_row(self) -> None:
         row = self.table.add_row()
         self.table.scroll_to_end()

@@ -95,7 +95,11 @@ class ReadOnlyCopy:
             for combo in part.findChildren(QComboBox):
                 combo.setEnabled(not read_only)
         self.add_row_button.setEnabled(not read_only)
-        self.act_import_measured.setEnabled(not read_only)
+        for action in (self.act_import_measured, self.act_clear_row):
+            action.setEnabled(not read_only)
+        for row in self.table.rows():
+            for action in row.number.actions():
+                action.setEnabled(not read_only)
 
 
 def _read_only_cell(edit: QLineEdit, read_only: bool) -> None:

@@ -405,6 +405,8 @@ class RowResults(QObject):
                     self.tr("{row} / {ref} = {pct} %; deficit {deficit} % of {whose}").format(
                         row=row.key, ref=ref_key, pct=number(against.percent, ".1f"),
                         deficit=number(against.deficit_pct, ".1f"), whose=whose))
+            elif row.is_blank():  # a row cleared has no % (not an old one struck through)
+                row.percent.clear_result()
             elif row.percent.value_text:
                 row.percent.mark_stale(self.tr("Out of date: this row or {ref} changed")
                                        .format(ref=ref_key))

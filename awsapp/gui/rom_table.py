@@ -11,7 +11,9 @@ from __future__ import annotations
 import datetime as dt
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QSignalBlocker, Qt, Signal
+from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
+    QApplication,
     QComboBox,
     QFrame,
     QHBoxLayout,
@@ -94,6 +96,7 @@ class RomRow(QWidget):
     field_done = Signal(object)
     cell_edited = Signal(object, object)
     choice_edited = Signal(object, str, object)
+    clear_asked = Signal(object)  # "Clear this row" on the row's number (a right click)
 
     def __init__(self, key: str, number_text: str, healthy: bool = False, parent=None):
         super().__init__(parent)
@@ -104,8 +107,14 @@ class RomRow(QWidget):
         lay = QHBoxLayout(self)
         lay.setContentsMargins(0, 1, 0, 1)
         lay.setSpacing(SPACING)
-        self.number = QLabel(number_text)
+        self.number = QLabel(number_text, objectName=f"{key}_number")
         self.number.setFixedWidth(NUMBER_W)
+        self.number.setToolTip(self.tr("Right-click: clear this row (Edit ▸ Undo brings it "
+                                       "back)"))
+        self.number.setContextMenuPolicy(Qt.ContextMenuPolicy.ActionsContextMenu)
+        clear = QAction(self.tr("Clear this row"), self.number, objectName=f"{key}_clear")
+        clear.triggered.connect(lambda: self.clear_asked.emit(self))
+        self.number.addAction(clear)
         lay.addWidget(self.number)
         self.date = DateEdit(f"{key}_date", DATE_W, VISIT, self)
         self.date.set_hint(self.tr("Date of the measurement of the healthy arm") if healthy
@@ -254,6 +263,7 @@ class RomTable(QWidget):
     row_done = Signal(object)
     cell_edited = Signal(object, object)  # see RomRow
     choice_edited = Signal(object, str, object)
+    clear_asked = Signal(object)
     rows_changed = Signal()
     focus_chain_changed = Signal()  # a row was added: the window chains the tab order again
 
@@ -308,6 +318,7 @@ class RomTable(QWidget):
         row.field_done.connect(self.row_done)
         row.cell_edited.connect(self.cell_edited)
         row.choice_edited.connect(self.choice_edited)
+        row.clear_asked.connect(self.clear_asked)
 
     def add_row(self) -> RomRow:
         """Append a visit row below the last one (the sheet's 7th, 8th, ... row)."""
@@ -344,6 +355,12 @@ class RomTable(QWidget):
 
     def rows(self) -> list[RomRow]:
         return self.visits + [self.healthy]
+
+    def row_with_focus(self) -> RomRow | None:
+        """The row whose cell has the keyboard focus, if any."""
+        focused = QApplication.focusWidget()
+        return next((row for row in self.rows() if focused is not None and
+                     row.isAncestorOf(focused)), None)
 
     def row(self, key: str) -> RomRow:
         return next(r for r in self.rows() if r.key == key)

@@ -13,8 +13,8 @@ from __future__ import annotations
 from PySide6.QtCore import QObject, QSignalBlocker, Signal
 from PySide6.QtGui import QUndoCommand, QUndoStack
 
-from awsapp.records.document import PATIENT, Change, DocumentError, PatientDocument
-from awsapp.records.patient import Patient
+from awsapp.records.document import PATIENT, ROW_CELLS, Change, DocumentError, PatientDocument
+from awsapp.records.patient import Patient, Visit
 
 
 class EditCommand(QUndoCommand):
@@ -81,6 +81,7 @@ class SheetEditor(QObject):
         table.cell_edited.connect(lambda row, texts: self.cells(row.key, texts))
         table.choice_edited.connect(lambda row, name, value: self.choose(row.key, name, value))
         table.row_done.connect(lambda _row: self.close_step())
+        table.clear_asked.connect(lambda row: self.clear_row(row.key))
 
     # --- commands ---------------------------------------------------------------------
     def cells(self, target: str, texts: dict[str, str]) -> None:
@@ -94,18 +95,29 @@ class SheetEditor(QObject):
     def choose(self, target: str, name: str, value) -> None:
         self.push(self.document.choice(target, name, value))
 
-    def push(self, change: Change, merge: tuple | None = None, quiet: bool = False) -> None:
+    def clear_row(self, key: str) -> None:
+        """Empty every cell of a row and set its mode back, as one step (undo brings the
+        row back whole, its measured reach too): a visit typed by mistake, or a row to type
+        again. The cells then show the empty row and the window saves, as after an undo."""
+        change = self.document.cell_texts(key, dict.fromkeys(ROW_CELLS, "")).merged(
+            self.document.choice(key, "mode", Visit().mode))
+        if self.push(change):
+            self.show(key)
+
+    def push(self, change: Change, merge: tuple | None = None, quiet: bool = False) -> bool:
         """Apply a change as one step of the undo stack (nothing if it changes nothing, or
         if it is the widgets' echo of an undo being shown). A read-only document refuses
-        it, in one line unless `quiet` (the view's choice of rows: looking is allowed)."""
+        it, in one line unless `quiet` (the view's choice of rows: looking is allowed).
+        True if it was applied."""
         if self._replaying or not self.document.changes(change):
-            return
+            return False
         if self.read_only is not None:
             if not quiet:
                 self.refused.emit(self.read_only)
-            return
+            return False
         self.undo.push(EditCommand(self, change, merge))  # merged into the last, or its own
         self.edited.emit(change.target)
+        return True
 
     def close_step(self) -> None:
         """A cell was left: the next keystrokes are a step of their own."""

@@ -94,6 +94,10 @@ ACTIONS = (
                  "import_measured_reach", tip=QT_TRANSLATE_NOOP(
                      "WindowActions", "Add a motion-capture recording or a traced outline "
                                       "(C3D, TRC, CSV) to a row")),
+    WindowAction("act_clear_row", QT_TRANSLATE_NOOP("WindowActions", "C&lear row"),
+                 "clear_focused_row", tip=QT_TRANSLATE_NOOP(
+                     "WindowActions", "Empty every cell of the row the cursor is in (Undo "
+                                      "brings it back)")),
     WindowAction("act_demo", QT_TRANSLATE_NOOP("WindowActions", "Open the &demo patient"),
                  "open_demo"),
 )
@@ -180,6 +184,8 @@ class WindowActions:
         edit_menu = menu.addMenu(self.tr("&Edit"))
         edit_menu.addAction(self.act_undo)
         edit_menu.addAction(self.act_redo)
+        edit_menu.addSeparator()
+        edit_menu.addAction(self.act_clear_row)
         menu.addMenu(self.tr("&Compute")).addAction(self.act_compute)
         language_menu = menu.addMenu(self.tr("&Language"))
         language_menu.addActions(self.language_actions.actions())

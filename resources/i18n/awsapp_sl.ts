@@ -1073,6 +1073,10 @@
         <translation>Izmerjeni doseg vrstice ob njenem izračunanem delovnem prostoru (Datoteka, Uvozi izmerjeni doseg)</translation>
     </message>
     <message>
+        <source>Put the cursor in the row to clear first</source>
+        <translation>Najprej postavite kazalec v vrstico, ki jo želite počistiti</translation>
+    </message>
+    <message>
         <source>{name} — {title}</source>
         <translation>{name} — {title}</translation>
     </message>
@@ -1453,6 +1457,14 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
 </context>
 <context>
     <name>RomRow</name>
+    <message>
+        <source>Right-click: clear this row (Edit ▸ Undo brings it back)</source>
+        <translation>Desni klik: počisti to vrstico (Urejanje ▸ Razveljavi jo vrne)</translation>
+    </message>
+    <message>
+        <source>Clear this row</source>
+        <translation>Počisti to vrstico</translation>
+    </message>
     <message>
         <source>Date of the measurement of the healthy arm</source>
         <translation>Datum meritve zdrave roke</translation>
@@ -2078,6 +2090,14 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
     <message>
         <source>Version, build, models, data folder and licences</source>
         <translation>Različica, gradnja, modela, mapa s podatki in licence</translation>
+    </message>
+    <message>
+        <source>C&amp;lear row</source>
+        <translation>&amp;Počisti vrstico</translation>
+    </message>
+    <message>
+        <source>Empty every cell of the row the cursor is in (Undo brings it back)</source>
+        <translation>Izprazni vse celice vrstice, v kateri je kazalec (Razveljavi jo vrne)</translation>
     </message>
     <message>
         <source>&amp;Undo</source>
