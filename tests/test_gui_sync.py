@@ -162,7 +162,24 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
         w.set_language("sl")
         assert w.read_only_hint_action.isVisible()
         assert w.table.visits[0].edits["flexion"].isReadOnly() and not w.arm.model.isEnabled()
+        w.act_save.trigger()  # the refusal in the new language too
+        assert w.statusBar().currentMessage().startswith("Samo za branje: to je različica")
         w.set_language("en")
+
+        with Database(tmp_path / "b.sqlite3") as b, Database(server_file) as server:
+            again = b.load_patient(b.list_patients()[0].id)
+            again.visits[0].flexion = 115.0  # the clinic changes it again before the settle
+            b.save_patient(again)
+            sync(b, server, server_key=key)
+            sync(a, server, server_key=key)  # the copy is replaced by the newest version
+        w._after_sync()  # as the sync dialog's closing does
+        [newer] = [a.load_patient(s.id) for s in a.list_patients() if s.conflict_copy]
+        assert newer.uuid != stored.uuid and w.patient.uuid == newer.uuid  # (the id may be
+        # the old one's again: SQLite hands out the freed row id)
+        assert w.table.visits[0].edits["flexion"].text() == "115"
+        assert w.editor.read_only is not None and w.read_only_hint_action.isVisible()
+        assert w.statusBar().currentMessage() == ("The clinic changed this patient again: its "
+                                                  "newest version is shown")
 
         opened = []
         monkeypatch.setattr(SyncDialog, "exec", lambda dialog: opened.append(dialog) or 0)

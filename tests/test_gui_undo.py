@@ -7,6 +7,7 @@ import datetime as dt
 from PySide6.QtCore import Qt
 
 from tests.gui_support import WAIT_MS, close_window, focus, make_window
+from tests.records_samples import MEASURED
 from tests.test_gui_document import noted_patient
 
 CTRL = Qt.KeyboardModifier.ControlModifier
@@ -69,6 +70,8 @@ def test_undo_of_the_model_computes_with_the_old_one_again(qtbot, db_window):
 def test_clear_row_empties_a_visit_in_one_step_that_undo_brings_back_whole(qtbot, db):
     patient = noted_patient()
     patient.visits[0].mode = "passive"
+    patient.visits[0].measured = MEASURED
+    patient.visits[1].typed = {"flexion": "ca. 90"}  # kept as typed: not a number
     db.save_patient(patient)
     [summary] = db.list_patients()
     w = make_window(qtbot, db.load_patient(summary.id), db=db)
@@ -84,6 +87,7 @@ def test_clear_row_empties_a_visit_in_one_step_that_undo_brings_back_whole(qtbot
         assert [c.text() for c in cells] == [""] * len(cells)
         assert row.mode.currentData() == "active" and row.result.text() == ""
         assert row.percent.text() == ""  # no old % struck through either
+        assert w.editor.document.row("V1").measured is None
         stored = db.load_patient(summary.id)  # saved at once: the second visit is left
         assert [v.notes for v in stored.visits] == ["did not come: flu"]
         qtbot.keyClick(row.edits["abduction"], Qt.Key.Key_Z, CTRL)  # one step back, whole
@@ -93,11 +97,17 @@ def test_clear_row_empties_a_visit_in_one_step_that_undo_brings_back_whole(qtbot
         assert [(v.notes, v.mode) for v in stored.visits] == [
             ("after the operation; pain at 60°", "passive"), ("did not come: flu", "active")]
         assert stored.visits[0].flexion == patient.visits[0].flexion
+        assert stored.visits[0].measured == MEASURED == w.table.visits[0].measured
 
         second = w.table.visits[1]
+        assert second.edits["flexion"].text() == "ca. 90"
         second.number.actions()[0].trigger()  # "Clear this row" on its number
-        assert second.date.text() == "" and second.notes.text() == ""
+        assert second.date.text() == "" and second.edits["flexion"].text() == ""
         assert [v.notes for v in db.load_patient(summary.id).visits] == [
             "after the operation; pain at 60°"]
+        focus(qtbot, second.notes)
+        qtbot.keyClick(second.notes, Qt.Key.Key_Z, CTRL)
+        assert second.edits["flexion"].text() == "ca. 90"
+        assert db.load_patient(summary.id).visits[1].typed == {"flexion": "ca. 90"}
     finally:
         close_window(w)

@@ -51,22 +51,29 @@ class ReadOnlyCopy:
                        "Settle conflicts).")
 
     def _settled_copy_shown(self) -> bool:
-        """After a sync: a conflict copy on the sheet that has been settled meanwhile (it
-        is in the trash now) gives way to the laptop's patient, which holds what was
-        chosen. True if the sheet changed."""
-        if self.editor.read_only is None or \
-                conflict_copy_of(self.db, self.patient) is not None:
+        """After a sync, a conflict copy on the sheet may be gone: settled (it is in the
+        trash now), the laptop's patient holding what was chosen is shown; replaced by a
+        newer server version (records.sync makes a new copy when the server changed
+        again, under a new uuid and perhaps the same id), the new copy is shown, read-only.
+        True if the sheet changed."""
+        if self.editor.read_only is None:
             return False
+        from awsapp.records.sync import conflicts
+
         try:
-            settled_id = self.db.id_of_uuid(self._copy_of)
-            settled = self.db.load_patient(settled_id) if settled_id is not None else None
-        except (DatabaseError, LookupError):
+            if self.db.id_of_uuid(self.patient.uuid) == self.patient.id and \
+                    self.db.conflict_copy_of(self.patient.id) is not None:
+                return False  # the same copy, still to settle
+            own_id = self.db.id_of_uuid(self._copy_of)
+            copy_id = next((c for o, c in conflicts(self.db) if o == own_id), None)
+            shown = self.db.load_patient(copy_id if copy_id is not None else own_id)
+        except (DatabaseError, LookupError, TypeError):
             return False
-        if settled is None:
-            return False
-        self.load_patient(settled)
-        self.statusBar().showMessage(self.tr("The conflict is settled: this is the patient "
-                                             "as kept"), 10000)
+        self.load_patient(shown)
+        self.statusBar().showMessage(
+            self.tr("The clinic changed this patient again: its newest version is shown")
+            if copy_id is not None else
+            self.tr("The conflict is settled: this is the patient as kept"), 10000)
         return True
 
     def _build_read_only_hint(self) -> QFrame:

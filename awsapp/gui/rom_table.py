@@ -390,4 +390,5 @@ class RomTable(QWidget):
     def set_healthy_side(self, side_text: str) -> None:
         self.healthy.number.setText(self.tr("healthy"))
         self.healthy.number.setToolTip(self.tr("The healthy arm ({0}), shown mirrored").format(
-            side_text))
+            side_text) + "\n" + self.tr("Right-click: clear this row (Edit ▸ Undo brings it "
+                                         "back)"))

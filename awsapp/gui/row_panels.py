@@ -93,6 +93,8 @@ class RowPanels:
         outcome, record, _figures = answer
         key = lane_key.removeprefix(IMPORT_PREFIX)
         if lane_key != key:  # a new import: the row keeps it, and it is saved
+            if self.editor.read_only is not None:  # a conflict copy keeps none
+                return
             self.editor.push(self.editor.document.measured(key, record))
             self.table.row(key).measured = record
             self.autosave()

@@ -44,6 +44,8 @@ class LanguageSwitch:
         self._show_demo_hint()
         self.table.set_row_count(rows)
         self._restore_form(state)
+        if self.editor.read_only is not None:  # its line in the new language
+            self.editor.read_only = self._read_only_reason(self.patient)
         self._show_read_only()
         for row in self.table.rows():  # no widget holds it: the document does
             row.measured = self.editor.document.row(row.key).measured

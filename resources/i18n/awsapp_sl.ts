@@ -1383,8 +1383,12 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
         <translation>Samo za branje: to je različica pacienta s strežnika ambulante, shranjena, dokler spor ni razrešen (Datoteka ▸ Uskladi z ambulanto…, Razreši spore).</translation>
     </message>
     <message>
+        <source>The clinic changed this patient again: its newest version is shown</source>
+        <translation>Ambulanta je tega pacienta znova spremenila: prikazana je njena najnovejša različica</translation>
+    </message>
+    <message>
         <source>The conflict is settled: this is the patient as kept</source>
-        <translation>Spor je razrešen: to je pacient, kot je ohranjen</translation>
+        <translation>Spor je razrešen: to je pacient, kot je bil ohranjen</translation>
     </message>
     <message>
         <source>The clinic server&apos;s version of this patient, kept by a sync beside this laptop&apos;s: read-only until settled.</source>
@@ -1571,6 +1575,10 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
     <message>
         <source>The healthy arm ({0}), shown mirrored</source>
         <translation>Zdrava roka ({0}), prikazana prezrcaljeno</translation>
+    </message>
+    <message>
+        <source>Right-click: clear this row (Edit ▸ Undo brings it back)</source>
+        <translation>Desni klik: počisti to vrstico (Urejanje ▸ Razveljavi jo vrne)</translation>
     </message>
 </context>
 <context>
