@@ -227,27 +227,23 @@ def _g(P, x, y, z, geo, kind, t):
     return _margin_r(P, x, y, z, geo, t)
 
 
-@njit(nogil=True, cache=True)
-def reach_margin(P, x, y, z):
-    """Largest margin (cm) over all poses putting the wrist at (x, y, z); >= 0: reachable.
-
-    The fibre is searched along two parameters: the elbow's angle psi on its circle (even
-    steps along the fibre, but the Euler split of A and R turns fast near gimbal lock) and
-    the rotation angle R (no lock, but poor where the fibre keeps R nearly constant). Each
-    is good where the other is weak: both are scanned, then the best samples of each are
-    refined by golden-section search.
-    """
+@njit(nogil=True, cache=True, inline="always")
+def fibre_geometry(P, x, y, z, geo):
+    """The fibre of poses that put the wrist at (x, y, z), in `geo` (16 numbers: the
+    elbow circle's cosine and sine of its half-angle, the unit direction d to the wrist,
+    an orthonormal basis p, q of the plane normal to d, the elbow's sine, and both elbow
+    branches' angle and cosine). Returns (True, margin) for a point the arm cannot span
+    (beyond its length or within its inner sphere: the distance to that sphere, cm, and
+    geo untouched), else (False, 0.0)."""
     dh, df = P[P_DH], P[P_DF]
     dx, dy, dz = x + P[P_DSG], y, z
     r = math.sqrt(dx * dx + dy * dy + dz * dz)
     if r >= dh + df:
-        return dh + df - r
+        return True, dh + df - r
     if r <= abs(dh - df):
-        return r - abs(dh - df)
-    geo = np.empty(16)
+        return True, r - abs(dh - df)
     dx, dy, dz = dx / r, dy / r, dz / r
     cosal = (dh * dh + r * r - df * df) / (2.0 * dh * r)
-    # p, q: an orthonormal basis of the plane normal to d
     ax, ay, az = 0.0, 1.0, 0.0
     if abs(dy) > 0.9:
         ax, ay, az = 1.0, 0.0, 0.0
@@ -263,6 +259,24 @@ def reach_margin(P, x, y, z):
     e2 = -180.0 - e1
     geo[12], geo[13] = e1, math.cos(e1 * DEG)
     geo[14], geo[15] = e2, math.cos(e2 * DEG)
+    return False, 0.0
+
+
+@njit(nogil=True, cache=True)
+def reach_margin(P, x, y, z):
+    """Largest margin (cm) over all poses putting the wrist at (x, y, z); >= 0: reachable.
+
+    The fibre is searched along two parameters: the elbow's angle psi on its circle (even
+    steps along the fibre, but the Euler split of A and R turns fast near gimbal lock) and
+    the rotation angle R (no lock, but poor where the fibre keeps R nearly constant). Each
+    is good where the other is weak: both are scanned, then the best samples of each are
+    refined by golden-section search.
+    """
+    geo = np.empty(16)
+    no_fibre, margin = fibre_geometry(P, x, y, z, geo)
+    if no_fibre:
+        return margin
+    df, e1, e2 = P[P_DF], geo[12], geo[14]
     # The elbow angle is the point's alone (both branches, within rounding in the psi
     # walk's poses): beyond the elbow's limits every pose's slack is below zero.
     se = min(e1 - P[P_EM], P[P_EMAX] - e1)

@@ -15,8 +15,6 @@ from PySide6.QtWidgets import (
     QApplication,
     QComboBox,
     QFrame,
-    QHBoxLayout,
-    QLabel,
     QLineEdit,
     QPushButton,
 )
@@ -25,6 +23,7 @@ from awsapp.records.patient import Patient
 from awsapp.records.store import DatabaseError
 
 from .fields import DateEdit
+from .toolbar_line import toolbar_line
 
 
 def conflict_copy_of(db, patient: Patient) -> str | None:
@@ -78,17 +77,12 @@ class ReadOnlyCopy:
 
     def _build_read_only_hint(self) -> QFrame:
         """The line beside the toolbar's buttons while a conflict copy is on the sheet."""
-        self.read_only_hint = QFrame(objectName="read_only_hint")
-        self.read_only_hint.setStyleSheet("#read_only_hint { background: #fde7e9; border: "
-                                          "1px solid #d08080; border-radius: 3px; }")
-        row = QHBoxLayout(self.read_only_hint)
-        row.setContentsMargins(8, 2, 2, 2)
-        row.addWidget(QLabel(self.tr("The clinic server's version of this patient, kept by a "
-                                     "sync beside this laptop's: read-only until settled.")), 1)
         settle = QPushButton(self.tr("Settle…"), objectName="read_only_settle")
         settle.setToolTip(self.tr("Synchronise with the clinic and settle the conflict"))
         settle.clicked.connect(self.show_sync)
-        row.addWidget(settle)
+        self.read_only_hint = toolbar_line("read_only_hint", "#fde7e9", "#d08080", self.tr(
+            "The clinic server's version of this patient, kept by a sync beside this "
+            "laptop's: read-only until settled."), settle)
         return self.read_only_hint
 
     def _show_read_only(self) -> None:

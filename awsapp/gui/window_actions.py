@@ -13,7 +13,6 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QElapsedTimer, Q
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import (
     QFrame,
-    QHBoxLayout,
     QLabel,
     QMenuBar,
     QMessageBox,
@@ -30,6 +29,7 @@ from awsapp.records.demo import DEMO_UUID
 
 from . import i18n
 from .help import HelpDialog
+from .toolbar_line import toolbar_line
 
 
 @dataclass(frozen=True)
@@ -120,19 +120,13 @@ class WindowActions:
     def _build_demo_hint(self) -> QFrame:
         """A line beside the toolbar's buttons while the demo patient is shown, until it is
         closed."""
-        self.demo_hint = QFrame(objectName="demo_hint")
-        self.demo_hint.setStyleSheet("#demo_hint { background: #fff4ce; border: 1px solid "
-                                     "#e0c060; border-radius: 3px; }")
-        row = QHBoxLayout(self.demo_hint)
-        row.setContentsMargins(8, 2, 2, 2)
-        row.addWidget(QLabel(self.tr("This is the demo patient of the 2004 paper. File ▸ New "
-                                     "starts a real one.")), 1)
         close = QPushButton("×", objectName="demo_hint_close")
         close.setFlat(True)
         close.setFixedWidth(24)
         close.setToolTip(self.tr("Hide this line"))
         close.clicked.connect(self._dismiss_demo_hint)
-        row.addWidget(close)
+        self.demo_hint = toolbar_line("demo_hint", "#fff4ce", "#e0c060", self.tr(
+            "This is the demo patient of the 2004 paper. File ▸ New starts a real one."), close)
         return self.demo_hint
 
     def _dismiss_demo_hint(self) -> None:

@@ -27,7 +27,7 @@ import row_profile as RP  # noqa: E402
 from awsapp.engine import continuum as C  # noqa: E402
 from awsapp.engine import inverse as I  # noqa: E402
 from awsapp.engine import volume as V  # noqa: E402
-from awsapp.engine.params import P_DF, P_DH, P_DSG, P_RSCAN_HI, P_RSCAN_LO  # noqa: E402
+from awsapp.engine.params import P_RSCAN_HI, P_RSCAN_LO  # noqa: E402
 from awsapp.engine.settings import Settings  # noqa: E402
 
 
@@ -35,34 +35,16 @@ from awsapp.engine.settings import Settings  # noqa: E402
 def _replay(P, pts, out):
     """out[i]: status (0 outside ball/elbow, 1 reached by scan, 2 unreached after scan),
     then per candidate k (4): kind, sampled, refined (golden's best, or its first >= 0)."""
-    dh, df = P[P_DH], P[P_DF]
     for i in range(pts.shape[0]):
         x, y, z = pts[i, 0], pts[i, 1], pts[i, 2]
         out[i, :] = np.nan
         m = I.reach_margin(P, x, y, z)
-        dx, dy, dz = x + P[P_DSG], y, z
-        r = math.sqrt(dx * dx + dy * dy + dz * dz)
-        if r >= dh + df or r <= abs(dh - df):
+        geo = np.empty(16)
+        no_fibre, _ = I.fibre_geometry(P, x, y, z, geo)
+        if no_fibre:
             out[i, 0] = 0
             continue
-        geo = np.empty(16)
-        dx, dy, dz = dx / r, dy / r, dz / r
-        cosal = (dh * dh + r * r - df * df) / (2.0 * dh * r)
-        ax, ay, az = 0.0, 1.0, 0.0
-        if abs(dy) > 0.9:
-            ax, ay, az = 1.0, 0.0, 0.0
-        px, py, pz = ay * dz - az * dy, az * dx - ax * dz, ax * dy - ay * dx
-        pn = math.sqrt(px * px + py * py + pz * pz)
-        px, py, pz = px / pn, py / pn, pz / pn
-        geo[0], geo[1] = cosal, math.sqrt(max(0.0, 1.0 - cosal * cosal))
-        geo[2], geo[3], geo[4] = dx, dy, dz
-        geo[5], geo[6], geo[7] = px, py, pz
-        geo[8], geo[9], geo[10] = dy * pz - dz * py, dz * px - dx * pz, dx * py - dy * px
-        geo[11] = sin_e = (dh * dh + df * df - r * r) / (2.0 * dh * df)
-        e1 = math.asin(sin_e) / I.DEG
-        e2 = -180.0 - e1
-        geo[12], geo[13] = e1, math.cos(e1 * I.DEG)
-        geo[14], geo[15] = e2, math.cos(e2 * I.DEG)
+        e1, e2 = geo[12], geo[14]
         se = min(e1 - P[I.P_EM], P[I.P_EMAX] - e1)
         if P[I.P_EM] < -90.0:
             se = max(se, min(e2 - P[I.P_EM], P[I.P_EMAX] - e2))
