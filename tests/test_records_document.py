@@ -105,3 +105,31 @@ def test_a_new_sheet_with_only_a_note_is_a_patient_to_save(db):
     session.edited()
     assert not session.is_untouched_new() and session.save().ok
     assert [db.load_patient(s.id).notes for s in db.list_patients()] == ["phoned, comes Monday"]
+
+
+def test_a_row_emptied_before_later_visits_renames_the_view_choice_as_a_reopening_shows_it(db):
+    """The saved visits close up over an empty row (V3 becomes V2), so the saved view
+    choice must name them so, or a reopened patient draws and compares other rows; the
+    sheet's own keys stay as they are while it is open, and undo gives both back."""
+    choice = {"rows": ["V1", "V3", "Vh"], "compare": ["V3", "Vh"]}
+    patient = Patient(height_cm=180.0, visits=[Visit(notes=n) for n in ("a", "b", "c")],
+                      healthy=Visit(notes="h"), view_choice=choice)
+    doc = PatientDocument(copy.deepcopy(patient))
+    undo = doc.apply(doc.cell_texts("V2", {"notes": ""}))
+    assert [v.notes for v in doc.patient.visits] == ["a", "c"]
+    assert doc.patient.view_choice == {"rows": ["V1", "V2", "Vh"], "compare": ["V2", "Vh"]}
+    assert doc.view_choice_on_sheet() == choice
+    db.save_patient(doc.patient)
+    reopened = PatientDocument(db.load_patient(doc.patient.id))
+    assert reopened.view_choice_on_sheet() == {"rows": ["V1", "V2", "Vh"],
+                                               "compare": ["V2", "Vh"]}
+    assert reopened.row("V2").notes == "c"  # the row drawn and compared before: "c"
+
+    doc.apply(undo)
+    assert doc.patient.view_choice == choice and len(doc.patient.visits) == 3
+    doc.apply(doc.cell_texts("V3", {"notes": ""}))  # the compared row itself emptied
+    doc.apply(doc.cell_texts("V1", {"notes": ""}))  # ... and one before the rest
+    assert doc.patient.view_choice is None  # nothing to compare: the sheet leads again
+    doc.apply(doc.cell_texts("V3", {"notes": "c"}))
+    assert doc.patient.view_choice == {"rows": ["V2", "Vh"], "compare": ["V2", "Vh"]}
+    assert [v.notes for v in doc.patient.visits] == ["b", "c"]

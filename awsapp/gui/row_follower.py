@@ -15,7 +15,7 @@ from .results import NORMAL_KEY
 class RowFollower:
     def _show_view_choice(self) -> None:
         """The patient's own pick of rows, or (none kept) the rows the sheet leads to."""
-        choice = self.patient.view_choice
+        choice = self.editor.document.view_choice_on_sheet()
         self.controls.set_following(choice is None)
         if choice is None:
             self._follow_sheet()
@@ -28,7 +28,7 @@ class RowFollower:
         and the first visit, the newest and the reference are drawn (by date; rows without a
         date in sheet order). A visit being corrected keeps its place while it has a result
         (shown out of date), so the figure does not jump with every key."""
-        if self.patient.view_choice is not None:
+        if self.editor.document.view_choice_on_sheet() is not None:
             return
         ref = self.results.reference_key()
         done = [(row.date.value() or dt.date.min, i, row.key)
@@ -70,7 +70,7 @@ class RowFollower:
         self.results.set_reference(reference)
         new = self.results.reference_key()
         self.table.set_reference(new)
-        if self.patient.view_choice is None:
+        if self.editor.document.view_choice_on_sheet() is None:
             self._follow_sheet()
             return
         row, ref = self.comparison.keys()

@@ -83,6 +83,9 @@ class PatientDocument:
         self._present: list[bool] = [True] * len(self._rows)
         self._healthy = patient.healthy if patient.healthy is not None else Visit()
         self._healthy_present = patient.healthy is not None
+        # the view choice in the sheet's row keys; the patient's own names its visits
+        # (the same while no row before a visit is empty: see _publish)
+        self._view_choice = patient.view_choice
 
     # --- reading ----------------------------------------------------------------------
     def row(self, key: str) -> Visit:
@@ -97,6 +100,10 @@ class PatientDocument:
 
     def row_count(self) -> int:
         return len(self._rows)
+
+    def view_choice_on_sheet(self) -> dict | None:
+        """The rows drawn and compared, in the sheet's row keys (the window's)."""
+        return copy.deepcopy(self._view_choice)
 
     def is_present(self, key: str) -> bool:
         if key == HEALTHY:
@@ -136,9 +143,7 @@ class PatientDocument:
 
     def changes(self, change: Change) -> bool:
         """Whether applying the change would change anything."""
-        target = self.patient if change.target == PATIENT else self.row(change.target)
-        return any((self.is_present(change.target) if key == "present" else
-                    _get(target, key)) != value for key, value in change.fields)
+        return any(self._value(change.target, key) != value for key, value in change.fields)
 
     def shows(self, target: str, cell: str, text: str) -> bool:
         """Whether a cell's text gives what the document holds (a cell keeps what was
@@ -172,14 +177,23 @@ class PatientDocument:
         target = self.patient if change.target == PATIENT else self.row(change.target)
         old = []
         for key, value in change.fields:
+            old.append((key, self._value(change.target, key)))
             if key == "present":
-                old.append((key, self.is_present(change.target)))
                 self._set_present(change.target, bool(value))
+            elif change.target == PATIENT and key == "view_choice":
+                self._view_choice = copy.deepcopy(value)
             else:
-                old.append((key, _get(target, key)))
                 _set(target, key, copy.deepcopy(value))
         self._publish()
         return Change(change.target, tuple(old))
+
+    def _value(self, target: str, key: str):
+        """A field's raw state as a Change holds it (the view choice in sheet keys)."""
+        if key == "present":
+            return self.is_present(target)
+        if target == PATIENT and key == "view_choice":
+            return copy.deepcopy(self._view_choice)
+        return _get(self.patient if target == PATIENT else self.row(target), key)
 
     # --- how a text becomes the stored state ------------------------------------------
     def _header_fields(self, texts: dict[str, str]) -> dict[str, object]:
@@ -216,9 +230,34 @@ class PatientDocument:
             self._present[_index(key)] = present
 
     def _publish(self) -> None:
-        """The patient's visits are the present rows, in sheet order."""
+        """The patient's visits are the present rows, in sheet order, and its view choice
+        names them so: a row emptied before later visits (Clear row) makes the next visit
+        V2 where the sheet says V3, as a reopened patient shows it."""
         self.patient.visits = [v for v, p in zip(self._rows, self._present, strict=True) if p]
         self.patient.healthy = self._healthy if self._healthy_present else None
+        self.patient.view_choice = _in_visit_keys(self._view_choice, self._present)
+
+def _in_visit_keys(choice: dict | None, present: list[bool]) -> dict | None:
+    """A view choice in sheet keys renamed for the visits the present rows make. While no
+    empty row lies before a present one the names are the same (a choice may name rows
+    not typed yet). Else each present row takes its visit's number, an empty row's key is
+    dropped from the rows drawn, and a comparison of an empty row gives no choice (the
+    sheet leads again)."""
+    last = max((i for i, p in enumerate(present) if p), default=-1)
+    if choice is None or all(present[:last + 1]):
+        return choice
+    renamed = {f"V{i + 1}": f"V{n}" for n, i in
+               enumerate((i for i, p in enumerate(present) if p), start=1)}
+
+    def name(key: str) -> str | None:
+        return renamed.get(key) if key[1:].isdigit() else key
+
+    compare = [name(key) for key in choice["compare"]]
+    if None in compare:
+        return None
+    return {"rows": [name(k) for k in choice["rows"] if name(k) is not None],
+            "compare": compare}
+
 
 def _valued(cell: str, text: str) -> dict[str, object]:
     """A number cell: its value, or its text kept as typed (see the module's docstring)."""
