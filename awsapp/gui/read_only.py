@@ -64,9 +64,11 @@ class ReadOnlyCopy:
                     self.db.conflict_copy_of(self.patient.id) is not None:
                 return False  # the same copy, still to settle
             own_id = self.db.id_of_uuid(self._copy_of)
+            if own_id is None:  # the laptop's patient is gone too (purged): nothing to show
+                return False
             copy_id = next((c for o, c in conflicts(self.db) if o == own_id), None)
             shown = self.db.load_patient(copy_id if copy_id is not None else own_id)
-        except (DatabaseError, LookupError, TypeError):
+        except (DatabaseError, LookupError):
             return False
         self.load_patient(shown)
         self.statusBar().showMessage(

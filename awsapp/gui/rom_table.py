@@ -70,6 +70,11 @@ MODE_TEXT = {"active": QT_TRANSLATE_NOOP("RomTable", "active"),
 """How the engine's MODES read in the row's choice (the engine keeps the English ids)."""
 
 
+CLEAR_HINT = QT_TRANSLATE_NOOP("RomTable", "Right-click: clear this row (Edit ▸ Undo brings it "
+                                           "back)")
+"""The tooltip of a row's number (the healthy row's says whose arm it is too)."""
+
+
 def hint(name: str) -> str:
     """What to type into a cell, in the interface language."""
     _label, largest, smallest = ANGLE_FIELDS[name]
@@ -109,8 +114,7 @@ class RomRow(QWidget):
         lay.setSpacing(SPACING)
         self.number = QLabel(number_text, objectName=f"{key}_number")
         self.number.setFixedWidth(NUMBER_W)
-        self.number.setToolTip(self.tr("Right-click: clear this row (Edit ▸ Undo brings it "
-                                       "back)"))
+        self.number.setToolTip(QCoreApplication.translate("RomTable", CLEAR_HINT))
         self.number.setContextMenuPolicy(Qt.ContextMenuPolicy.ActionsContextMenu)
         clear = QAction(self.tr("Clear this row"), self.number, objectName=f"{key}_clear")
         clear.triggered.connect(lambda: self.clear_asked.emit(self))
@@ -390,5 +394,4 @@ class RomTable(QWidget):
     def set_healthy_side(self, side_text: str) -> None:
         self.healthy.number.setText(self.tr("healthy"))
         self.healthy.number.setToolTip(self.tr("The healthy arm ({0}), shown mirrored").format(
-            side_text) + "\n" + self.tr("Right-click: clear this row (Edit ▸ Undo brings it "
-                                         "back)"))
+            side_text) + "\n" + QCoreApplication.translate("RomTable", CLEAR_HINT))

@@ -248,18 +248,21 @@ class Database(PatientStore):
         return self._conn.execute("SELECT uuid, revision, deleted_at FROM patients "
                                   "WHERE id = ?", (patient_id,)).fetchone()
 
+    def _conflict_of(self, patient_id: int) -> str | None:
+        """The patient's conflict_of (the caller holds the lock or its transaction)."""
+        row = self._conn.execute("SELECT conflict_of FROM patients WHERE id = ?",
+                                 (patient_id,)).fetchone()
+        return row[0] if row else None
+
     def _refuse_conflict_copy(self, patient_id: int) -> None:
         """ConflictCopyError for a conflict copy not yet settled (awsapp.records.sync)."""
-        if self._conn.execute("SELECT conflict_of IS NOT NULL FROM patients WHERE id = ?",
-                              (patient_id,)).fetchone()[0]:
+        if self._conflict_of(patient_id) is not None:
             raise ConflictCopyError(patient_id)
 
     @reported_as("The patient could not be looked up")
     def conflict_copy_of(self, patient_id: int) -> str | None:
         with self._lock:
-            row = self._conn.execute("SELECT conflict_of FROM patients WHERE id = ?",
-                                     (patient_id,)).fetchone()
-        return row[0] if row else None
+            return self._conflict_of(patient_id)
 
     def _write(self, row_id: int | None, values: dict, revision: int, checked: Patient) -> int:
         """Insert (row_id None) or replace the patient row and all its rows, inside the

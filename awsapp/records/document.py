@@ -255,7 +255,7 @@ def _in_visit_keys(choice: dict | None, present: list[bool]) -> dict | None:
     compare = [name(key) for key in choice["compare"]]
     if None in compare:
         return None
-    return {"rows": [name(k) for k in choice["rows"] if name(k) is not None],
+    return {"rows": [key for key in map(name, choice["rows"]) if key is not None],
             "compare": compare}
 
 

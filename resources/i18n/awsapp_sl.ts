@@ -1462,10 +1462,6 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
 <context>
     <name>RomRow</name>
     <message>
-        <source>Right-click: clear this row (Edit ▸ Undo brings it back)</source>
-        <translation>Desni klik: počisti to vrstico (Urejanje ▸ Razveljavi jo vrne)</translation>
-    </message>
-    <message>
         <source>Clear this row</source>
         <translation>Počisti to vrstico</translation>
     </message>
