@@ -18,10 +18,12 @@ import numpy as np
 from awsapp.kernel_cache import njit
 
 from .collision import body_clearance
+from .direction_bound import direction_bound
 from .forward import arm_vectors
-from .limits import flexion_limits, rotation_limits
+from .limits import flexion_limits, rotation_limits, wrap_slack
 from .params import (
     DEG,
+    ORDER_RA_RF_RR,
     ORDER_RR_RA_RF,
     P_AM,
     P_AMAX,
@@ -46,23 +48,13 @@ steepest); an elbow slack below minus this is below zero for every pose."""
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _wrap_slack(v, lo, hi):
-    best = -1e9
-    for k in (-360.0, 0.0, 360.0):
-        s = min(v + k - lo, hi - v - k)
-        if s > best:
-            best = s
-    return best
-
-
-@njit(nogil=True, cache=True, inline="always")
 def _angle_slack(P, a, f, r, e):
     """Smallest distance (degrees) of a pose to its joint limits; negative outside."""
-    sa = _wrap_slack(a, P[P_AM], P[P_AMAX])
+    sa = wrap_slack(a, P[P_AM], P[P_AMAX])
     f_lo, f_hi = flexion_limits(P, a)  # the ranges at the pose's own A and F
     r_lo, r_hi = rotation_limits(P, a, f)
-    sf = _wrap_slack(f, f_lo, f_hi)
-    sr = _wrap_slack(r, r_lo, r_hi)
+    sf = wrap_slack(f, f_lo, f_hi)
+    sr = wrap_slack(r, r_lo, r_hi)
     se = min(e - P[P_EM], P[P_EMAX] - e)
     return min(min(sa, sf), min(sr, se))
 
@@ -116,11 +108,13 @@ def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e, fsign):
 
 
 @njit(nogil=True, cache=True)
-def _margin_r(P, x, y, z, geo, r):
+def _margin_r(P, x, y, z, geo, r, floor):
     """g(R): margin in cm of the best pose with rotation angle r (degrees).
 
     geo (reach_margin's): the elbow's sine (11), the two branches' elbow angles (degrees)
-    and their cosines (12-15), which the point fixes."""
+    and their cosines (12-15), which the point fixes. A pose whose joint margin is at most
+    `floor` (cm) skips the body test, which could only lower it: the scan keeps only
+    samples above its second best, and `floor` is that."""
     sin_e = geo[11]
     dh, df = P[P_DH], P[P_DF]
     sx = -P[P_DSG]
@@ -156,7 +150,7 @@ def _margin_r(P, x, y, z, geo, r):
             wx, wz = vx, sf * vy + cf * vz
             a = _norm180((math.atan2(tx, tz) - math.atan2(wx, wz)) / DEG)
             s = _angle_slack(P, a, f, r, e)
-            if P[P_BODY] != 0.0 and s > -1e8:
+            if P[P_BODY] != 0.0 and s * DEG * df > floor:
                 hx, hy, hz, _, _, _ = arm_vectors(P, a, f, r, e)
                 ex, ey, ez = sx + hx, hy, hz
                 clear = min(body_clearance(P, sx, 0.0, 0.0, ex, ey, ez),
@@ -209,22 +203,23 @@ def pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, fsign, hopeless):
 
 
 @njit(nogil=True, cache=True)
-def _margin_psi(P, x, y, z, geo, psi):
-    """g(psi): margin in cm of the pose with the elbow at angle psi on its circle."""
+def _margin_psi(P, x, y, z, geo, psi, floor):
+    """g(psi): margin in cm of the pose with the elbow at angle psi on its circle (the body
+    test skipped at a joint margin of at most `floor`, cm, as in `_margin_r`)."""
     cosal, sinal, dx, dy, dz = geo[0], geo[1], geo[2], geo[3], geo[4]
     px, py, pz, qx, qy, qz = geo[5], geo[6], geo[7], geo[8], geo[9], geo[10]
     cp, sp = math.cos(psi), math.sin(psi)
     ux = cosal * dx + sinal * (cp * px + sp * qx)
     uy = cosal * dy + sinal * (cp * py + sp * qy)
     uz = cosal * dz + sinal * (cp * pz + sp * qz)
-    return pose_margin(P, x, y, z, -P[P_DSG], 0.0, 0.0, ux, uy, uz, 0.0, 1e8)[0]
+    return pose_margin(P, x, y, z, -P[P_DSG], 0.0, 0.0, ux, uy, uz, 0.0, -floor)[0]
 
 
 @njit(nogil=True, cache=True)
-def _g(P, x, y, z, geo, kind, t):
+def _g(P, x, y, z, geo, kind, t, floor=-1e18):
     if kind == 0:
-        return _margin_psi(P, x, y, z, geo, t)
-    return _margin_r(P, x, y, z, geo, t)
+        return _margin_psi(P, x, y, z, geo, t, floor)
+    return _margin_r(P, x, y, z, geo, t, floor)
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -270,7 +265,10 @@ def reach_margin(P, x, y, z):
     steps along the fibre, but the Euler split of A and R turns fast near gimbal lock) and
     the rotation angle R (no lock, but poor where the fibre keeps R nearly constant). Each
     is good where the other is weak: both are scanned, then the best samples of each are
-    refined by golden-section search.
+    refined by golden-section search. Before that, two proofs of "unreachable" that the
+    point alone allows: an elbow angle beyond its limits, and (order RA RF RR) no humerus
+    direction on the elbow circle within the abduction and flexion limits
+    (`direction_bound`).
     """
     geo = np.empty(16)
     no_fibre, margin = fibre_geometry(P, x, y, z, geo)
@@ -284,6 +282,17 @@ def reach_margin(P, x, y, z):
         se = max(se, min(e2 - P[P_EM], P[P_EMAX] - e2))
     if se < -ELBOW_ROUNDING_DEG:
         return se * DEG * df
+    if P[P_ORDER] == ORDER_RA_RF_RR:  # A and F follow the humerus direction alone
+        proved, bound = direction_bound(P, geo)
+        if proved:
+            return bound * DEG * df
+    return fibre_search(P, x, y, z, geo)
+
+
+@njit(nogil=True, cache=True)
+def fibre_search(P, x, y, z, geo):
+    """Largest margin (cm) the scans of psi and R and their golden-section searches find
+    on the fibre of `geo` (`reach_margin`'s search, without its proofs)."""
     starts = np.empty(4)
     steps = np.empty(4)
     kinds = np.empty(4, dtype=np.int64)
@@ -298,10 +307,10 @@ def reach_margin(P, x, y, z):
             step = (P[P_RSCAN_HI] - lo) / count
         for i in range(count + 1):
             t = lo + i * step
-            g = _g(P, x, y, z, geo, kind, t)
+            j = 2 * kind  # keep the best two samples of each parameter
+            g = _g(P, x, y, z, geo, kind, t, values[j + 1])
             if g >= 0.0:
                 return g
-            j = 2 * kind  # keep the best two samples of each parameter
             if g > values[j]:
                 values[j + 1], starts[j + 1] = values[j], starts[j]
                 values[j], starts[j] = g, t

@@ -77,6 +77,17 @@ def protraction_range(phi):
     return -0.0012 * phi * phi + 0.15 * phi - 26.0, -0.0022 * phi * phi + 0.15 * phi + 30.0
 
 
+@njit(nogil=True, cache=True, inline="always")
+def wrap_slack(v, lo, hi):
+    """How far angle v lies inside [lo, hi] (degrees, < 0 outside), v read modulo 360°."""
+    best = -1e9
+    for k in (-360.0, 0.0, 360.0):
+        s = min(v + k - lo, hi - v - k)
+        if s > best:
+            best = s
+    return best
+
+
 # ------------------------------------------------------------------------------------------
 # Which limits each model uses (P: the kernels' parameter vector, see params.py).
 # ------------------------------------------------------------------------------------------
