@@ -1,9 +1,10 @@
-"""The proof that no humerus direction is within the abduction and flexion limits
+"""The proof that no pose of a point's fibre is within the joint limits
 (engine/direction_bound.py) says "unreachable" only where that is so, and says it often.
 
-Checked against an independent brute force: 7 200 humerus directions around each point's
-elbow circle, their Euler angles read with numpy from the direction itself (not through
-the module's functions), and against the full search of the fibre (`inverse.fibre_search`).
+Checked against an independent brute force: 7 200 poses around each point's fibre (the
+arm turned about the shoulder-wrist axis), their Euler angles read with numpy from the
+pose's humeral frame (not through the module's functions) and held to the papers' coupled
+limits as printed (2004 eqs. 7-9), and against the full search (`inverse.fibre_search`).
 """
 
 import numpy as np
@@ -11,7 +12,7 @@ import pytest
 
 from awsapp.engine import direction_bound as DB
 from awsapp.engine import inverse
-from awsapp.engine.params import MODEL_NO_GIRDLE, P_AM, P_AMAX, P_FM, P_FMAX, P_MODEL
+from awsapp.engine.params import MODEL_NO_GIRDLE, P_AM, P_AMAX, P_FM, P_FMAX, P_MODEL, P_RM, P_RMAX
 from awsapp.engine.settings import Settings
 from awsapp.engine.volume import parameter_vector
 from tests.helpers import arm
@@ -34,26 +35,39 @@ def _points(P, n, seed):
     return d * r[:, None] + [-P[11], 0.0, 0.0]
 
 
-def _brute_af_slack(P, geo, samples=7200):
-    """Best abduction/flexion slack (degrees) over `samples` directions of the circle."""
+def _wrap(v, lo, hi):
+    return np.max([np.minimum(v + k - lo, hi - v - k) for k in (-360, 0, 360)], axis=0)
+
+
+def _brute_joint_slack(P, geo, point, samples=7200):
+    """Best joint slack (degrees) over `samples` poses of the fibre, rotation order
+    RA RF RR: Q = Ry(A) Rx(F) Rz(R), humerus -Q ez, forearm in Q's y-z plane."""
     psi = np.linspace(0.0, 2 * np.pi, samples, endpoint=False)
     cosal, sinal, d, p, q = geo[0], geo[1], geo[2:5], geo[5:8], geo[8:11]
     u = cosal * d + sinal * (np.cos(psi)[:, None] * p + np.sin(psi)[:, None] * q)
-    lat = np.degrees(np.arcsin(np.clip(u[:, 1], -1, 1)))
-    readings = [(np.degrees(np.arctan2(-u[:, 0], -u[:, 2])), lat),
-                (np.degrees(np.arctan2(u[:, 0], u[:, 2])), np.where(lat < 0, -180 - lat,
-                                                                   180 - lat))]
-
-    def wrap(v, lo, hi):
-        return np.max([np.minimum(v + k - lo, hi - v - k) for k in (-360, 0, 360)], axis=0)
-
+    wrist = np.asarray(point) + [P[11], 0.0, 0.0]  # from the shoulder
+    forearm = (wrist[None, :] - P[12] * u) / P[13]
+    ez = -u
+    ey = forearm - (forearm * ez).sum(axis=1)[:, None] * ez  # the forearm's part across
+    ey /= np.linalg.norm(ey, axis=1)[:, None]
+    if geo[11] < -1.0 + 1e-9 or np.cos(np.arcsin(geo[11])) <= 0:
+        raise AssertionError("a straight or folded elbow has no rotation reading")
+    ex = np.cross(ey, ez)
+    lat = np.degrees(np.arcsin(np.clip(-ez[:, 1], -1, 1)))
     best = np.full(samples, -np.inf)
-    for a, f in readings:
-        if P[P_MODEL] == MODEL_NO_GIRDLE:
-            f_lo, f_hi = P[P_FM], P[P_FMAX]
-        else:  # 2004 eq. 8: [Fm + A/3, FM − A/6]
+    for sign in (1.0, -1.0):
+        f = lat if sign > 0 else np.where(lat < 0, -180 - lat, 180 - lat)
+        a = np.degrees(np.arctan2(sign * ez[:, 0], sign * ez[:, 2]))
+        r = np.degrees(np.arctan2(sign * ex[:, 1], sign * ey[:, 1]))
+        if P[P_MODEL] == MODEL_NO_GIRDLE:  # Savić: constant ranges
+            f_lo, f_hi, r_lo, r_hi = P[P_FM], P[P_FMAX], P[P_RM], P[P_RMAX]
+        else:  # 2004 eqs. 8 and 9
             f_lo, f_hi = P[P_FM] + a / 3, P[P_FMAX] - a / 6
-        best = np.maximum(best, np.minimum(wrap(a, P[P_AM], P[P_AMAX]), wrap(f, f_lo, f_hi)))
+            r_lo = P[P_RM] + 7 * a / 9 - f / 9 + 2 * a * f / 810
+            r_hi = P[P_RMAX] + 4 * a / 9 - 5 * f / 9 + 5 * a * f / 810
+        s = np.minimum(np.minimum(_wrap(a, P[P_AM], P[P_AMAX]), _wrap(f, f_lo, f_hi)),
+                       _wrap(r, r_lo, r_hi))
+        best = np.maximum(best, s)
     return best.max()
 
 
@@ -66,15 +80,15 @@ def test_a_proof_holds_against_brute_force_and_the_full_search(name):
     for x, y, z in _points(P, 1500, seed=len(name)):
         if inverse.fibre_geometry(P, x, y, z, geo)[0]:
             continue
-        ok, bound = DB.direction_bound(P, geo)
+        ok, bound = DB.direction_bound(P, geo, x, y, z)
         if not ok:
             unproved += 1
             continue
         proved += 1
-        brute = _brute_af_slack(P, geo)
+        brute = _brute_joint_slack(P, geo, (x, y, z))
         assert brute < 0.0, (x, y, z, brute)
         assert brute <= bound + 1e-9  # the bound is an upper bound of every sample
-        assert inverse.fibre_search(P, x, y, z, geo) < 0.0  # the full search agrees
+        assert inverse.fibre_search(P, x, y, z, geo)[0] < 0.0  # the full search agrees
         assert inverse.reach_margin(P, x, y, z) < 0.0
     assert proved > 100 and unproved > 100  # both answers occur on every case
 
@@ -88,12 +102,12 @@ def test_it_proves_most_points_a_stiff_abduction_cannot_reach():
     dh, df = P[12], P[13]
     above = [-P[11], 0.0, 0.8 * (dh + df)]
     assert not inverse.fibre_geometry(P, *above, geo)[0]
-    ok, bound = DB.direction_bound(P, geo)
+    ok, bound = DB.direction_bound(P, geo, *above)
     assert ok and bound < -10.0
     assert inverse.reach_margin(P, *above) < 0.0
     hanging = [-P[11], 0.1, -0.95 * (dh + df)]
     inverse.fibre_geometry(P, *hanging, geo)
-    assert DB.direction_bound(P, geo) == (False, 0.0)
+    assert DB.direction_bound(P, geo, *hanging) == (False, 0.0)
     assert inverse.reach_margin(P, *hanging) >= 0.0
 
 
@@ -109,5 +123,5 @@ def test_the_proof_is_used_only_in_the_order_that_allows_it():
         if inverse.fibre_geometry(P, x, y, z, geo)[0] or not P[9] <= geo[12] <= P[10]:
             continue
         searched += 1
-        assert inverse.reach_margin(P, x, y, z) == inverse.fibre_search(P, x, y, z, geo)
+        assert inverse.reach_margin(P, x, y, z) == inverse.fibre_search(P, x, y, z, geo)[0]
     assert searched > 100

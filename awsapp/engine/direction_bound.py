@@ -1,29 +1,33 @@
-"""A proof that no humerus direction on a point's elbow circle is within the abduction and
-flexion limits: the cheap way to say "unreachable" (issue 28).
+"""A proof that no pose on a point's fibre is within the abduction, flexion and rotation
+limits: the cheap way to say "unreachable" (issue 28).
 
 In the rotation order RA RF RR the humerus direction u = (−sin A cos F, sin F, −cos A cos F)
-fixes A and F (two Euler readings: (A, F) and (A ± 180°, 180° − F)), whatever the axial
-rotation R is. A wrist point fixes the circle of elbow positions, so u runs over a circle
-of angular radius α about the point's direction: u(ψ) = cos α d + sin α (cos ψ p + sin ψ q)
-(`inverse.fibre_geometry`). Every pose of the point's fibre has its A and F from some u(ψ),
-so if the abduction/flexion slack s(ψ) (degrees, the same slack `inverse._angle_slack`
-takes the minimum of) is below zero for every ψ, no pose is within the limits and the point
-is unreachable, whatever the rotation limits and the body say.
+fixes A and F (two Euler readings: (A, F) and (A ± 180°, 180° − F)). A wrist point fixes
+the circle of elbow positions: the fibre of poses is the whole arm turning about the
+shoulder-wrist axis d, u(ψ) = cos α d + sin α (cos ψ p + sin ψ q) (`inverse.fibre_geometry`),
+and R is where the forearm then points about the humerus. If the joint slack s(ψ)
+(degrees, the minimum `inverse._angle_slack` takes, without the elbow, which the point
+alone fixes and `inverse.reach_margin` checks first, and without the body, which could only
+lower it) is below zero for every ψ, no pose is within the limits: the point is
+unreachable.
 
-The proof is a Lipschitz bound: the latitude F of u moves at most sin α per radian of ψ
-and the longitude A at most sin α / cos F, so s moves at most L = sin α (1 + 1/cos F)
-(the flexion range's slopes in A are 1/3 and 1/6, below 1). Over an interval of width Δ
-with end values s₀, s₁, s ≤ (s₀ + s₁ + L Δ) / 2, with cos F taken at the interval's highest
-possible latitude. Where A's reading jumps by 360° (atan2's cut) the flexion range, which
-depends on A, jumps too: each interval is bounded for every reading of A it can reach.
-Intervals whose bound is not below zero are halved, up to BOUND_DEPTH times; a sample
-within the limits, an interval that reaches a pole, or too many samples end the proof
-unfinished, and the point goes to the full test (`inverse.reach_margin`).
+The proof is a Lipschitz bound. The arm turns at one radian per radian of ψ about d, so
+the latitude F of u moves at most sin α, the longitude A at most sin α / cos F, and R, from
+the Euler rates (ω = Ȧ ey + Ḟ Ry(A) ex + Ṙ Q ez with ω = d), at most cos α + |Ȧ sin F|; the
+limits' slopes (2004 eqs. 8-9: 1/3 and 1/6 in A for flexion, 7/9 + 2F/810, 4/9 + 5F/810 in A
+and 1/9 - 2A/810, 5/9 - 5A/810 in F for rotation) add theirs. Over an interval of width Δ
+with end values s₀, s₁, s ≤ (s₀ + s₁ + L Δ) / 2, with cos F at the interval's highest
+possible latitude. Where a reading of A or F jumps by 360° (atan2's cut, 180° − F past
+180°) the limits, which depend on them, jump too: each interval is bounded for every
+reading it can reach. Intervals whose bound is not below zero are halved, up to BOUND_DEPTH
+times; a sample within the limits, an interval that reaches a pole, or too many samples
+end the proof unfinished, and the point goes to the full search (`inverse.fibre_search`).
 
-About half of the unreached points inside the ball of reach of a cohort row have no
-humerus direction within the limits (docs/cohorts.md); for them this costs a few µs
-instead of the full test's 45-55 µs. The answer is the full test's whenever a proof is
-found: its every pose has a slack of at most s(ψ).
+Nine in ten of the unreached points inside the ball of reach of a cohort row are outside
+the joint limits on their whole fibre (the rest are kept out by the body); this proof finds
+most of them for a few µs instead of the full search's 45-55 µs (docs/cohorts.md). Its
+answer is the full search's whenever it finds a proof: each of that search's poses has a
+slack of at most s(ψ).
 """
 
 from __future__ import annotations
@@ -34,16 +38,18 @@ import numpy as np
 
 from awsapp.kernel_cache import njit
 
-from .limits import flexion_limits, wrap_slack
-from .params import DEG, P_AM, P_AMAX
+from .limits import flexion_limits, rotation_limits
+from .params import DEG, MODEL_NO_GIRDLE, P_AM, P_AMAX, P_DF, P_DH, P_DSG, P_EM, P_MODEL
 
-BOUND_SAMPLES = 24
-"""Samples of the first pass around the circle (every 15°)."""
+BOUND_SAMPLES = 8
+"""Samples of the first pass around the circle (every 45°); finer passes only where the
+bound needs them. 8 first samples and 7 halvings took the least time of 6-36 and 3-7 on
+three cohort rows (docs/cohorts.md)."""
 
-BOUND_DEPTH = 4
-"""How often an interval may be halved (to 15°/16 ≈ 0.9°)."""
+BOUND_DEPTH = 7
+"""How often an interval may be halved (to 45°/128 ≈ 0.35°)."""
 
-BOUND_EVALS = 160
+BOUND_EVALS = 240
 """Most samples one proof may take before the point goes to the full test."""
 
 ROUNDING_DEG = 1e-3
@@ -56,88 +62,154 @@ not bounded."""
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _af_slack(P, a, f):
-    """Slack (degrees) of abduction a and flexion f in their (coupled) ranges; a may be a
-    reading beyond ±180° (the continuation of A across atan2's cut)."""
-    f_lo, f_hi = flexion_limits(P, a)
-    return min(wrap_slack(a, P[P_AM], P[P_AMAX]), wrap_slack(f, f_lo, f_hi))
+def _slack(v, lo, hi):
+    """How far angle v lies inside [lo, hi] (degrees), v read modulo 360°: at least
+    `limits.wrap_slack`, which reads v in three turns only, and equal to it at the kernels'
+    own angles; Lipschitz in v, lo and hi wherever they are (lifted readings of A)."""
+    d = (v - 0.5 * (lo + hi)) % 360.0
+    if d > 180.0:
+        d -= 360.0
+    return 0.5 * (hi - lo) - abs(d)
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _sample(geo, psi, row):
-    """The two Euler readings of u(psi) into row: psi, A1, A2, F2, latitude (= F1)."""
+def _slacks(P, a, f, r, use_r):
+    """(abduction/flexion slack, joint slack) in degrees of abduction a, flexion f and
+    (use_r) rotation r in their coupled ranges; a and f may be lifted readings (continued
+    across their cuts)."""
+    f_lo, f_hi = flexion_limits(P, a)
+    s = min(_slack(a, P[P_AM], P[P_AMAX]), _slack(f, f_lo, f_hi))
+    if not use_r:
+        return s, s
+    r_lo, r_hi = rotation_limits(P, a, f)
+    return s, min(s, _slack(r, r_lo, r_hi))
+
+
+ROW = 10
+"""A sample's numbers: psi, A1, A2, latitude (= F1; F2 = 180° − latitude), R1, R2, and the
+two readings' abduction/flexion and joint slacks."""
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _f2(lat):
+    f = 180.0 - lat
+    return f - 360.0 if f > 180.0 else f
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _sample(P, geo, wx, wy, wz, psi, use_r, row):
+    """The pose at psi into row (ROW); returns its best joint slack over both readings.
+    (wx, wy, wz): the wrist relative to the shoulder."""
     cosal, sinal = geo[0], geo[1]
     cp, sp = math.cos(psi), math.sin(psi)
     ux = cosal * geo[2] + sinal * (cp * geo[5] + sp * geo[8])
     uy = cosal * geo[3] + sinal * (cp * geo[6] + sp * geo[9])
     uz = cosal * geo[4] + sinal * (cp * geo[7] + sp * geo[10])
-    lat = math.asin(min(1.0, max(-1.0, uy))) / DEG
-    f2 = 180.0 - lat
-    if f2 > 180.0:
-        f2 -= 360.0
     row[0] = psi
     row[1] = math.atan2(-ux, -uz) / DEG
     row[2] = math.atan2(ux, uz) / DEG
-    row[3] = f2
-    row[4] = lat
+    row[3] = math.asin(min(1.0, max(-1.0, uy))) / DEG
+    if use_r:  # the humeral frame as `inverse.pose_margin` builds it
+        dh, df, sin_e, cos_e = P[P_DH], P[P_DF], geo[11], geo[13]
+        yx = ((wx - dh * ux) / df + sin_e * ux) / cos_e  # Q ey = (w + sin E u) / cos E
+        yy = ((wy - dh * uy) / df + sin_e * uy) / cos_e
+        yz = ((wz - dh * uz) / df + sin_e * uz) / cos_e
+        xy = yx * uz - yz * ux  # (Q ey × Q ez)_y with Q ez = -u
+        row[4] = math.atan2(xy, yy) / DEG
+        row[5] = math.atan2(-xy, -yy) / DEG
+    else:
+        row[4] = row[5] = 0.0
+    row[6], row[7] = _slacks(P, row[1], row[3], row[4], use_r)
+    row[8], row[9] = _slacks(P, row[2], _f2(row[3]), row[5], use_r)
+    return max(row[7], row[9])
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _sample_slack(P, row):
-    return max(_af_slack(P, row[1], row[4]), _af_slack(P, row[2], row[3]))
+def _lifts(v0, v1, half):
+    """v1 moved by whole turns next to v0, and the turns m (v - 360 m within (-180, 180])
+    the continuous reading can take between them (it stays within half of their mean)."""
+    while v1 - v0 > 180.0:
+        v1 -= 360.0
+    while v1 - v0 < -180.0:
+        v1 += 360.0
+    mid = 0.5 * (v0 + v1)
+    return v1, int(math.ceil((mid - half - 180.0) / 360.0)), \
+        int(math.ceil((mid + half - 180.0) / 360.0))
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _reading_bound(P, a0, f0, a1, f1, half_la, half_l):
-    """Bound of one Euler reading's slack over an interval, for every reading of A the
-    interval can reach (A's continuous lift stays within half_la of its ends' mean)."""
-    while a1 - a0 > 180.0:
-        a1 -= 360.0
-    while a1 - a0 < -180.0:
-        a1 += 360.0
-    mid = 0.5 * (a0 + a1)
-    m_lo = math.ceil((mid - half_la - 180.0) / 360.0)
-    m_hi = math.ceil((mid + half_la - 180.0) / 360.0)
+def _reading_bound(P, use_r, a0, f0, r0, a1, f1, r1, raw, lf, la, lr, width):
+    """Bound of one Euler reading's joint slack over an interval of psi, for every reading
+    of A and F the interval can reach. raw: the ends' own slacks (AF, joint, AF, joint),
+    which serve where the readings do not turn. lf, la, lr: the speeds (degrees per radian
+    of psi) of F, A and R."""
+    a1_near, ma_lo, ma_hi = _lifts(a0, a1, 0.5 * la * width)
+    f1_near, mf_lo, mf_hi = _lifts(f0, f1, 0.5 * lf * width)
+    coupled = P[P_MODEL] != MODEL_NO_GIRDLE
+    plain = a1_near == a1 and f1_near == f1 and ma_lo == ma_hi == 0 and mf_lo == mf_hi == 0
     best = -1e300
-    for m in range(int(m_lo), int(m_hi) + 1):
-        shift = 360.0 * m
-        s = 0.5 * (_af_slack(P, a0 - shift, f0) + _af_slack(P, a1 - shift, f1)) + half_l
-        best = max(best, s)
+    for ma in range(ma_lo, ma_hi + 1):
+        for mf in range(mf_lo, mf_hi + 1):
+            a0m, a1m = a0 - 360.0 * ma, a1_near - 360.0 * ma
+            f0m, f1m = f0 - 360.0 * mf, f1_near - 360.0 * mf
+            if plain:
+                af0, j0, af1, j1 = raw[0], raw[1], raw[2], raw[3]
+            else:
+                af0, j0 = _slacks(P, a0m, f0m, r0, use_r)
+                af1, j1 = _slacks(P, a1m, f1m, r1, use_r)
+            bound = 0.5 * (af0 + af1 + max(la, lf + la / 3.0) * width)
+            if use_r:
+                # the rotation range's slopes in A and F (2004 eq. 9) at the largest |F|, |A|
+                a_top = max(abs(a0m), abs(a1m)) + 0.5 * la * width
+                f_top = max(abs(f0m), abs(f1m)) + 0.5 * lf * width
+                slope_a = 7.0 / 9.0 + 5.0 * f_top / 810.0 if coupled else 0.0
+                slope_f = 5.0 / 9.0 + 5.0 * a_top / 810.0 if coupled else 0.0
+                speed = lr + slope_a * la + slope_f * lf
+                bound = min(bound, 0.5 * (j0 + j1 + speed * width))
+            best = max(best, bound)
     return best
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _interval_bound(P, lf, r0, r1):
-    """Upper bound (degrees) of the slack over the interval between samples r0 and r1."""
+def _interval_bound(P, geo, use_r, r0, r1, raw):
+    """Upper bound (degrees) of the joint slack over the interval between samples r0, r1."""
     width = r1[0] - r0[0]
-    top = max(abs(r0[4]), abs(r1[4])) + 0.5 * lf * width
+    lf = geo[1] / DEG  # F's speed: the humerus direction moves sin(alpha) per radian
+    top = max(abs(r0[3]), abs(r1[3])) + 0.5 * lf * width
     if top >= POLE_DEG:
         return 1e300
     la = lf / math.cos(top * DEG)
     if la * width >= 180.0:
         return 1e300
-    half_la, half_l = 0.5 * la * width, 0.5 * (lf + la) * width
-    return max(_reading_bound(P, r0[1], r0[4], r1[1], r1[4], half_la, half_l),
-               _reading_bound(P, r0[2], r0[3], r1[2], r1[3], half_la, half_l))
+    # R's speed: -cos(alpha) + A' sin F (the arm turns about the shoulder-wrist axis)
+    lr = abs(geo[0]) / DEG + la * math.sin(top * DEG)
+    raw[0], raw[1], raw[2], raw[3] = r0[6], r0[7], r1[6], r1[7]
+    first = _reading_bound(P, use_r, r0[1], r0[3], r0[4], r1[1], r1[3], r1[4], raw,
+                           lf, la, lr, width)
+    raw[0], raw[1], raw[2], raw[3] = r0[8], r0[9], r1[8], r1[9]
+    return max(first, _reading_bound(P, use_r, r0[2], _f2(r0[3]), r0[5], r1[2],
+                                     _f2(r1[3]), r1[5], raw, lf, la, lr, width))
 
 
 @njit(nogil=True, cache=True)
-def direction_bound(P, geo):
-    """(True, bound) when no humerus direction on the elbow circle of `geo`
-    (`inverse.fibre_geometry`) is within the abduction and flexion limits: bound (< 0,
-    degrees) is an upper bound of their slack on the whole circle. (False, 0.0) when no
-    proof was found (a direction within them, a pole, or BOUND_EVALS samples)."""
-    lf = geo[1] / DEG  # the latitude's speed, degrees per radian of psi
+def direction_bound(P, geo, x, y, z):
+    """(True, bound) when no pose on the fibre of (x, y, z) (`inverse.fibre_geometry`'s
+    `geo`) is within the abduction, flexion and rotation limits: bound (< 0, degrees) is an
+    upper bound of their slack on the whole fibre. (False, 0.0) when no proof was found (a
+    pose within them, a pole, or BOUND_EVALS samples)."""
+    # the rotation's reading needs one elbow branch and a bent elbow
+    use_r = P[P_EM] >= -90.0 and abs(geo[13]) > 1e-6
+    wx, wy, wz = x + P[P_DSG], y, z
     n = BOUND_SAMPLES
-    first = np.empty((n + 1, 5))
+    first = np.empty((n + 1, ROW))
     for k in range(n):
-        _sample(geo, 2.0 * math.pi * k / n, first[k])
-        if _sample_slack(P, first[k]) >= -ROUNDING_DEG:
+        if _sample(P, geo, wx, wy, wz, 2.0 * math.pi * k / n, use_r, first[k]) \
+                >= -ROUNDING_DEG:
             return False, 0.0
     first[n, :] = first[0]
     first[n, 0] = 2.0 * math.pi
     # depth-first over intervals: rows 2i and 2i+1 of `stack` are an interval's two ends
-    stack = np.empty((2 * (n + BOUND_DEPTH + 2), 5))
+    stack = np.empty((2 * (n + BOUND_DEPTH + 2), ROW))
     depth = np.empty(n + BOUND_DEPTH + 2, dtype=np.int64)
     top = 0
     for k in range(n):
@@ -147,19 +219,19 @@ def direction_bound(P, geo):
         top += 1
     evals = n
     best = -1e300
-    mid = np.empty(5)
+    mid = np.empty(ROW)
+    raw = np.empty(4)
     while top > 0:
         top -= 1
         r0, r1 = stack[2 * top], stack[2 * top + 1]
-        bound = _interval_bound(P, lf, r0, r1)
+        bound = _interval_bound(P, geo, use_r, r0, r1, raw)
         if bound < -ROUNDING_DEG:
             best = max(best, bound)
             continue
         if depth[top] >= BOUND_DEPTH or evals >= BOUND_EVALS:
             return False, 0.0
-        _sample(geo, 0.5 * (r0[0] + r1[0]), mid)
         evals += 1
-        if _sample_slack(P, mid) >= -ROUNDING_DEG:
+        if _sample(P, geo, wx, wy, wz, 0.5 * (r0[0] + r1[0]), use_r, mid) >= -ROUNDING_DEG:
             return False, 0.0
         d = depth[top] + 1
         # the right half goes on top of the left one, which keeps r0 in place

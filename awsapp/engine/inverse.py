@@ -259,7 +259,16 @@ def fibre_geometry(P, x, y, z, geo):
 
 @njit(nogil=True, cache=True)
 def reach_margin(P, x, y, z):
-    """Largest margin (cm) over all poses putting the wrist at (x, y, z); >= 0: reachable.
+    """Largest margin (cm) over all poses putting the wrist at (x, y, z); >= 0: reachable
+    (`reach_margin_from`, its scans started at their beginnings)."""
+    return reach_margin_from(P, x, y, z, 0, 0)[0]
+
+
+@njit(nogil=True, cache=True)
+def reach_margin_from(P, x, y, z, start_psi, start_r):
+    """(margin, psi sample, R sample): the largest margin (cm) over all poses putting the
+    wrist at (x, y, z), >= 0 reachable, and which samples of the two scans found a
+    reachable pose (-1: none).
 
     The fibre is searched along two parameters: the elbow's angle psi on its circle (even
     steps along the fibre, but the Euler split of A and R turns fast near gimbal lock) and
@@ -269,11 +278,17 @@ def reach_margin(P, x, y, z):
     point alone allows: an elbow angle beyond its limits, and (order RA RF RR) no humerus
     direction on the elbow circle within the abduction and flexion limits
     (`direction_bound`).
+
+    The scans visit their samples from start_psi and start_r on, round to the
+    beginning: the same samples in another order, so the answer is the same (but for a tie
+    of two samples' margins, which chooses where golden-section search starts), and a
+    caller that starts where the last point of a neighbourhood was reached finds a
+    reachable pose at once (`reachable_points`).
     """
     geo = np.empty(16)
     no_fibre, margin = fibre_geometry(P, x, y, z, geo)
     if no_fibre:
-        return margin
+        return margin, -1, -1
     df, e1, e2 = P[P_DF], geo[12], geo[14]
     # The elbow angle is the point's alone (both branches, within rounding in the psi
     # walk's poses): beyond the elbow's limits every pose's slack is below zero.
@@ -281,18 +296,24 @@ def reach_margin(P, x, y, z):
     if P[P_EM] < -90.0:
         se = max(se, min(e2 - P[P_EM], P[P_EMAX] - e2))
     if se < -ELBOW_ROUNDING_DEG:
-        return se * DEG * df
+        return se * DEG * df, -1, -1
     if P[P_ORDER] == ORDER_RA_RF_RR:  # A and F follow the humerus direction alone
-        proved, bound = direction_bound(P, geo)
+        # a neighbour's reachable pose first: it is one of the scan's own samples
+        step = 2.0 * math.pi / SCAN_PSI  # as fibre_search computes its samples
+        g = _g(P, x, y, z, geo, 0, 0.0 + start_psi * step)
+        if g >= 0.0:
+            return g, start_psi, -1
+        proved, bound = direction_bound(P, geo, x, y, z)
         if proved:
-            return bound * DEG * df
-    return fibre_search(P, x, y, z, geo)
+            return bound * DEG * df, -1, -1
+    return fibre_search(P, x, y, z, geo, start_psi, start_r)
 
 
 @njit(nogil=True, cache=True)
-def fibre_search(P, x, y, z, geo):
-    """Largest margin (cm) the scans of psi and R and their golden-section searches find
-    on the fibre of `geo` (`reach_margin`'s search, without its proofs)."""
+def fibre_search(P, x, y, z, geo, start_psi=0, start_r=0):
+    """(margin, psi sample, R sample): the largest margin (cm) the scans of psi and R and
+    their golden-section searches find on the fibre of `geo`, and the sample of either
+    scan that found a reachable pose (`reach_margin_from`'s search, without its proofs)."""
     starts = np.empty(4)
     steps = np.empty(4)
     kinds = np.empty(4, dtype=np.int64)
@@ -305,12 +326,14 @@ def fibre_search(P, x, y, z, geo):
             lo = P[P_RSCAN_LO]
             count = max(2, int(math.ceil((P[P_RSCAN_HI] - lo) / SCAN_STEP_DEG)))
             step = (P[P_RSCAN_HI] - lo) / count
-        for i in range(count + 1):
+        start = start_psi if kind == 0 else start_r
+        for k in range(count + 1):
+            i = (start + k) % (count + 1)
             t = lo + i * step
             j = 2 * kind  # keep the best two samples of each parameter
             g = _g(P, x, y, z, geo, kind, t, values[j + 1])
             if g >= 0.0:
-                return g
+                return (g, i, -1) if kind == 0 else (g, -1, i)
             if g > values[j]:
                 values[j + 1], starts[j + 1] = values[j], starts[j]
                 values[j], starts[j] = g, t
@@ -331,7 +354,7 @@ def fibre_search(P, x, y, z, geo):
         gd = _g(P, x, y, z, geo, kind, d)
         for _ in range(GOLDEN_STEPS):
             if max(gc, gd) >= 0.0:
-                return max(gc, gd)
+                return max(gc, gd), -1, -1
             if gc > gd:
                 hi, d, gd = d, c, gc
                 c = hi - invphi * (hi - lo)
@@ -341,11 +364,22 @@ def fibre_search(P, x, y, z, geo):
                 d = lo + invphi * (hi - lo)
                 gd = _g(P, x, y, z, geo, kind, d)
         best = max(best, max(gc, gd))
-    return best
+    return best, -1, -1
 
 
 @njit(nogil=True, cache=True)
 def reachable_points(P, pts, out):
-    """out[i] = 1 where pts[i] (cm, left arm) is reachable, else 0."""
+    """out[i] = 1 where pts[i] (cm, left arm) is reachable, else 0.
+
+    Each point's scans start at the samples that reached the last reachable point: the
+    callers hand over neighbours together (lattice rows, cubes' corners), whose reachable
+    poses lie near each other on their fibres."""
+    start_psi = start_r = 0
     for i in range(pts.shape[0]):
-        out[i] = 1 if reach_margin(P, pts[i, 0], pts[i, 1], pts[i, 2]) >= 0.0 else 0
+        g, hit_psi, hit_r = reach_margin_from(P, pts[i, 0], pts[i, 1], pts[i, 2], start_psi,
+                                              start_r)
+        out[i] = 1 if g >= 0.0 else 0
+        if hit_psi >= 0:
+            start_psi = hit_psi
+        if hit_r >= 0:
+            start_r = hit_r
