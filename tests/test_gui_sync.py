@@ -7,7 +7,7 @@ from __future__ import annotations
 import datetime as dt
 
 from PySide6.QtCore import QPoint, Qt
-from PySide6.QtWidgets import QDialog, QPushButton
+from PySide6.QtWidgets import QDialog, QLabel, QPushButton
 
 from awsapp import preferences
 from awsapp.gui import sync_dialog
@@ -16,6 +16,7 @@ from awsapp.gui.sync_dialog import ConflictDialog, SyncDialog
 from awsapp.gui.tasks import Lane
 from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
+from awsapp.records.store import DatabaseError
 from awsapp.records.sync import conflicts, resolve_conflict, server_key, sync
 from tests.gui_support import close_window, focus, make_window
 
@@ -117,28 +118,37 @@ def test_a_conflict_is_settled_by_choosing_the_header_and_the_visits(qtbot, tmp_
         assert stored.name == "Ana Novak-Kos" and stored.visits[0].flexion == 105.0
 
 
+def _in_conflict(tmp_path) -> tuple[Database, int, int]:
+    """This laptop's database (open) after a sync that kept the clinic's version of Ana
+    Novak beside its own: (the database, the copy's id, the laptop's patient's id)."""
+    server_file = tmp_path / "clinic.sqlite3"
+    key = server_key(str(server_file))
+    a = Database(tmp_path / "a.sqlite3")
+    with Database(tmp_path / "b.sqlite3") as b, Database(server_file) as server:
+        _changed_on_both_sides(a, b, server, key)
+        assert sync(a, server, server_key=key).conflicts == 1
+    [copy] = [s.id for s in a.list_patients() if s.conflict_copy]
+    [own] = [s.id for s in a.list_patients() if not s.conflict_copy]
+    return a, copy, own
+
+
 def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, tmp_path,
                                                                         monkeypatch):
     """The server's version a sync kept beside the laptop's cannot be saved (records
     ConflictCopyError), so the window takes no keystroke, choice or Save for it, says why,
     and keeps doing so after a language switch; once settled, the sheet shows the laptop's
     patient as kept, editable."""
+    a, copy, own = _in_conflict(tmp_path)  # this laptop's, open while its window is
     server_file = tmp_path / "clinic.sqlite3"
     key = server_key(str(server_file))
-    a = Database(tmp_path / "a.sqlite3")  # this laptop's, open while its window is
-    with Database(tmp_path / "b.sqlite3") as b, Database(server_file) as server:
-        _changed_on_both_sides(a, b, server, key)
-        assert sync(a, server, server_key=key).conflicts == 1
-    [copy] = [s for s in a.list_patients() if s.conflict_copy]
-    [own] = [s for s in a.list_patients() if not s.conflict_copy]
-    assert a.conflict_copy_of(copy.id) == a.load_patient(own.id).uuid
-    assert a.conflict_copy_of(own.id) is None
+    assert a.conflict_copy_of(copy) == a.load_patient(own).uuid
+    assert a.conflict_copy_of(own) is None
     listed = PatientListDialog(a)
     qtbot.addWidget(listed)
     texts = [listed.list.item(i).text() for i in range(listed.list.count())]
     assert sorted(t.endswith("(the clinic's version, in conflict)") for t in texts) == \
         [False, True]
-    stored = a.load_patient(copy.id)
+    stored = a.load_patient(copy)
     w = make_window(qtbot, stored, db=a)
     try:
         assert w.read_only_hint_action.isVisible()
@@ -157,7 +167,7 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
         assert w.statusBar().currentMessage().startswith(
             "Read-only: this is the clinic server's version of the patient")
         assert not w.session.dirty and not w.save_warning.isVisible()
-        assert a.load_patient(copy.id).revision == stored.revision
+        assert a.load_patient(copy).revision == stored.revision
 
         w.set_language("sl")
         assert w.read_only_hint_action.isVisible()
@@ -187,17 +197,76 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
         _press(qtbot, settle)
         assert len(opened) == 1 and w.editor.read_only is not None  # nothing settled yet
 
-        chosen = a.load_patient(own.id)  # what the settle dialog gives: the clinic's surname
+        chosen = a.load_patient(own)  # what the settle dialog gives: the clinic's surname
         chosen.name = "Ana Novak-Kos"
         resolve_conflict(a, chosen.uuid, chosen)
         w._after_sync()  # as the sync dialog's closing does
-        assert w.patient.id == own.id and w.header.name.text() == "Ana Novak-Kos"
+        assert w.patient.id == own and w.header.name.text() == "Ana Novak-Kos"
         assert w.statusBar().currentMessage() == ("The conflict is settled: this is the "
                                                   "patient as kept")
         assert not w.read_only_hint_action.isVisible()
         cell = w.table.visits[0].edits["flexion"]
         assert not cell.isReadOnly() and w.arm.model.isEnabled() and w.add_row_button.isEnabled()
         assert w.table.visits[0].date.calendar_action.isEnabled()
+        focus(qtbot, cell)
+        cell.selectAll()
+        qtbot.keyClicks(cell, "107")
+        assert w.editor.document.patient.visits[0].flexion == 107.0
+    finally:
+        close_window(w)
+        a.close()
+
+
+def _locked(_patient_id):
+    error = DatabaseError("The patient could not be looked up: the database is locked.")
+    error.reason = "the database is locked"
+    raise error
+
+
+def test_a_patient_the_database_cannot_check_opens_read_only_until_it_can(qtbot, tmp_path,
+                                                                         monkeypatch):
+    """A database that cannot say whether the patient is a conflict copy leaves the sheet
+    read-only, not editable: what is typed into a copy could never be saved. Its line says
+    why; Check again, or the next try by itself, shows the patient as what it is."""
+    a, copy, own = _in_conflict(tmp_path)
+    monkeypatch.setattr(a, "conflict_copy_of", _locked)
+    w = make_window(qtbot, a.load_patient(copy), db=a)
+    try:
+        assert w.unchecked_hint_action.isVisible() and not w.read_only_hint_action.isVisible()
+        assert w.unchecked_hint.findChild(QLabel, "unchecked_hint_text").text() == (
+            "Could not check whether this is the clinic's conflict copy (the database is "
+            "locked): read-only until it can be checked; trying again.")
+        cell = w.table.visits[0].edits["flexion"]
+        focus(qtbot, cell)
+        qtbot.keyClicks(cell, "5")
+        assert cell.text() == "110" and cell.isReadOnly() and not w.add_row_button.isEnabled()
+        w.act_save.trigger()
+        assert w.statusBar().currentMessage().startswith(
+            "Read-only for now: the program could not check whether this is the clinic "
+            "server's conflict copy of a patient (the database is locked)")
+        check = w.unchecked_hint.findChild(QPushButton, "unchecked_check")
+        _press(qtbot, check)
+        assert w.statusBar().currentMessage() == "Still not checked: the database is locked"
+        monkeypatch.undo()
+        _press(qtbot, check)  # it answers now: the clinic's copy, read-only until settled
+        assert w.read_only_hint_action.isVisible() and not w.unchecked_hint_action.isVisible()
+        assert w.table.visits[0].edits["flexion"].isReadOnly()
+
+        monkeypatch.setattr(a, "conflict_copy_of", _locked)
+        w.load_patient(a.load_patient(own))
+        assert w.unchecked_hint_action.isVisible() and w.editor.read_only is not None
+        w.set_language("sl")  # the line in the new language, asked again
+        assert w.unchecked_hint.findChild(QLabel, "unchecked_hint_text").text().startswith(
+            "Ni bilo mogoče preveriti")
+        w.set_language("en")
+        monkeypatch.undo()
+        w._recheck.setInterval(20)  # the next try by itself: the laptop's own, editable
+        qtbot.waitUntil(lambda: w.editor.read_only is None, timeout=5000)
+        assert not w.unchecked_hint_action.isVisible()
+        assert w.statusBar().currentMessage() == ("Checked: this patient is not a conflict "
+                                                  "copy and can be edited")
+        cell = w.table.visits[0].edits["flexion"]
+        assert not cell.isReadOnly() and w.add_row_button.isEnabled()
         focus(qtbot, cell)
         cell.selectAll()
         qtbot.keyClicks(cell, "107")

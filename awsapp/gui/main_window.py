@@ -98,6 +98,8 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
         self._asking = False  # a question about unsaved edits is on screen
         self._retry = QTimer(self, interval=SAVE_RETRY_MS)
         self._retry.timeout.connect(self._retry_save)
+        self._recheck = QTimer(self, interval=SAVE_RETRY_MS)  # is it a conflict copy?
+        self._recheck.timeout.connect(self._check_copy_again)
         self._demo_hint_dismissed = False
         self.editor = SheetEditor(self)  # the patient document and its undo stack
         self.editor.edited.connect(lambda _target: self.session.edited())
@@ -387,6 +389,7 @@ class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPa
             event.ignore()
             return
         self._retry.stop()
+        self._recheck.stop()
         self.report.stop()
         self._stop_work()
         super().closeEvent(event)

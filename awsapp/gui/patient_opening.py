@@ -99,7 +99,10 @@ class PatientOpening:
 
     def _after_sync(self) -> None:
         """A sync (or a settled conflict) may have brought a newer version of the patient
-        on the sheet: shown at once unless the form holds edits (their save will ask)."""
+        on the sheet: shown at once unless the form holds edits (their save will ask). It
+        reached the database: a question about a conflict copy it could not answer before
+        is asked again."""
+        self._check_copy_again()
         if self.patient.id is None or self.session.dirty or self._settled_copy_shown():
             return
         try:

@@ -4,6 +4,9 @@ settles the two (File ▸ Synchronise with clinic…, Settle conflicts). The dat
 save it (records.store.ConflictCopyError), so the window takes no edit of it either: what
 would be typed there could not be kept. A line beside the toolbar says why and opens the
 sync, the cells can still be read, selected and copied, and the view may show any row.
+A patient of whom the database could not say whether it is a copy (it failed when asked)
+is read-only as well, in a line of its own, until the database answers: no edit is taken
+that might not be kept.
 
 A part of `MainWindow` (gui.main_window), which inherits it; it uses the window's
 widgets, built there."""
@@ -15,6 +18,7 @@ from PySide6.QtWidgets import (
     QApplication,
     QComboBox,
     QFrame,
+    QLabel,
     QLineEdit,
     QPushButton,
 )
@@ -26,28 +30,47 @@ from .fields import DateEdit
 from .toolbar_line import toolbar_line
 
 
-def conflict_copy_of(db, patient: Patient) -> str | None:
-    """The uuid of the laptop's patient whose unsettled conflict copy `patient` is, or None.
-    A database that cannot say leaves the sheet editable: a save then reports the failure
-    as any other."""
-    if db is None or patient.id is None:
-        return None
-    try:
-        return db.conflict_copy_of(patient.id)
-    except DatabaseError:
-        return None
-
-
 class ReadOnlyCopy:
     def _read_only_reason(self, patient: Patient) -> str | None:
         """Why the patient takes no edit (one line, shown when an edit is refused), or
-        None; the patient a conflict copy belongs to is kept for when it is settled."""
-        self._copy_of = conflict_copy_of(self.db, patient)
+        None; the patient a conflict copy belongs to is kept for when it is settled.
+        A database that cannot say whether it is a copy leaves it read-only too (an edit
+        of a copy could never be saved), in a line of its own, and is asked again as a
+        failed save is retried (`_check_copy_again`)."""
+        self._copy_of = self._copy_unknown = None
+        if self.db is not None and patient.id is not None:
+            try:
+                self._copy_of = self.db.conflict_copy_of(patient.id)
+            except DatabaseError as exc:
+                self._copy_unknown = exc.reason or str(exc)
+        if self._copy_unknown is not None:
+            self._recheck.start()
+            return self.tr("Read-only for now: the program could not check whether this is "
+                           "the clinic server's conflict copy of a patient ({0}); it tries "
+                           "again by itself, and Check again does so now.").format(
+                self._copy_unknown)
+        self._recheck.stop()
         if self._copy_of is None:
             return None
         return self.tr("Read-only: this is the clinic server's version of the patient, kept "
                        "until the conflict is settled (File ▸ Synchronise with clinic…, "
                        "Settle conflicts).")
+
+    def _check_copy_again(self, asked: bool = False) -> None:
+        """Ask again whether the sheet's patient is a conflict copy, if the last asking
+        failed (its timer, Check again: `asked`, a sync): the sheet becomes what it is.
+        The document is not touched; a read-only sheet took no edit to lose."""
+        if self._copy_unknown is None:
+            return
+        self.editor.read_only = self._read_only_reason(self.patient)
+        self._show_read_only()
+        if self._copy_unknown is not None:
+            if asked:
+                self.statusBar().showMessage(self.tr("Still not checked: {0}").format(
+                    self._copy_unknown), 10000)
+        elif self.editor.read_only is None:
+            self.statusBar().showMessage(self.tr("Checked: this patient is not a conflict "
+                                                 "copy and can be edited"), 10000)
 
     def _settled_copy_shown(self) -> bool:
         """After a sync, a conflict copy on the sheet may be gone: settled (it is in the
@@ -55,7 +78,7 @@ class ReadOnlyCopy:
         newer server version (records.sync makes a new copy when the server changed
         again, under a new uuid and perhaps the same id), the new copy is shown, read-only.
         True if the sheet changed."""
-        if self.editor.read_only is None:
+        if self._copy_of is None:  # no copy (or not known to be one: _check_copy_again)
             return False
         from awsapp.records.sync import conflicts
 
@@ -87,11 +110,26 @@ class ReadOnlyCopy:
             "laptop's: read-only until settled."), settle)
         return self.read_only_hint
 
+    def _build_unchecked_hint(self) -> QFrame:
+        """The line beside the toolbar's buttons while the database could not say whether
+        the patient on the sheet is a conflict copy (its text: `_show_read_only`)."""
+        check = QPushButton(self.tr("Check again"), objectName="unchecked_check")
+        check.setToolTip(self.tr("Ask the database again whether this patient is the "
+                                 "clinic's conflict copy"))
+        check.clicked.connect(lambda: self._check_copy_again(asked=True))
+        self.unchecked_hint = toolbar_line("unchecked_hint", "#fde7e9", "#d08080", "", check)
+        return self.unchecked_hint
+
     def _show_read_only(self) -> None:
         """The sheet's cells, choices and edit actions follow the document's read-only
         state (after a load and after a language switch rebuilt the widgets)."""
         read_only = self.editor.read_only is not None
-        self.read_only_hint_action.setVisible(read_only)
+        self.read_only_hint_action.setVisible(self._copy_of is not None)
+        self.unchecked_hint_action.setVisible(self._copy_unknown is not None)
+        if self._copy_unknown is not None:
+            self.unchecked_hint.findChild(QLabel, "unchecked_hint_text").setText(self.tr(
+                "Could not check whether this is the clinic's conflict copy ({0}): "
+                "read-only until it can be checked; trying again.").format(self._copy_unknown))
         for part in (self.header, self.arm, self.table):
             for edit in part.findChildren(QLineEdit):
                 _read_only_cell(edit, read_only)

@@ -13,6 +13,6 @@ def toolbar_line(name: str, background: str, border: str, text: str,
                        "border-radius: 3px; }")
     row = QHBoxLayout(line)
     row.setContentsMargins(8, 2, 2, 2)
-    row.addWidget(QLabel(text), 1)
+    row.addWidget(QLabel(text, objectName=f"{name}_text"), 1)
     row.addWidget(button)
     return line

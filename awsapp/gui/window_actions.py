@@ -202,6 +202,7 @@ class WindowActions:
         # through its action
         self.demo_hint_action = bar.addWidget(self._build_demo_hint())
         self.read_only_hint_action = bar.addWidget(self._build_read_only_hint())
+        self.unchecked_hint_action = bar.addWidget(self._build_unchecked_hint())
 
     def _action(self, spec: WindowAction) -> QAction:
         """One action of the table: its text, tip and shortcut in the interface language,

@@ -1383,6 +1383,14 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
         <translation>Samo za branje: to je različica pacienta s strežnika ambulante, shranjena, dokler spor ni razrešen (Datoteka ▸ Uskladi z ambulanto…, Razreši spore).</translation>
     </message>
     <message>
+        <source>Still not checked: {0}</source>
+        <translation>Še vedno ni preverjeno: {0}</translation>
+    </message>
+    <message>
+        <source>Checked: this patient is not a conflict copy and can be edited</source>
+        <translation>Preverjeno: ta pacient ni različica ambulante v sporu in ga lahko urejate</translation>
+    </message>
+    <message>
         <source>The clinic changed this patient again: its newest version is shown</source>
         <translation>Ambulanta je tega pacienta znova spremenila: prikazana je njena najnovejša različica</translation>
     </message>
@@ -1395,8 +1403,24 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
         <translation>Različica tega pacienta s strežnika ambulante, ki jo je uskladitev shranila poleg različice s tega prenosnika: samo za branje, dokler spor ni razrešen.</translation>
     </message>
     <message>
+        <source>Check again</source>
+        <translation>Preveri znova</translation>
+    </message>
+    <message>
+        <source>Ask the database again whether this patient is the clinic&apos;s conflict copy</source>
+        <translation>Znova vprašaj bazo, ali je ta pacient različica ambulante v sporu</translation>
+    </message>
+    <message>
+        <source>Could not check whether this is the clinic&apos;s conflict copy ({0}): read-only until it can be checked; trying again.</source>
+        <translation>Ni bilo mogoče preveriti, ali je to različica ambulante v sporu ({0}): samo za branje, dokler preverjanje ne uspe; poskušam znova.</translation>
+    </message>
+    <message>
         <source>Settle…</source>
         <translation>Razreši…</translation>
+    </message>
+    <message>
+        <source>Read-only for now: the program could not check whether this is the clinic server&apos;s conflict copy of a patient ({0}); it tries again by itself, and Check again does so now.</source>
+        <translation>Zaenkrat samo za branje: program ni mogel preveriti, ali je to različica pacienta s strežnika ambulante v sporu ({0}); znova poskusi sam, Preveri znova pa to stori takoj.</translation>
     </message>
     <message>
         <source>Synchronise with the clinic and settle the conflict</source>
