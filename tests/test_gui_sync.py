@@ -10,10 +10,11 @@ from PySide6.QtCore import QPoint, Qt
 from PySide6.QtWidgets import QDialog, QLabel, QPushButton
 
 from awsapp import preferences
-from awsapp.gui import sync_dialog
+from awsapp.gui import patients, sync_dialog
 from awsapp.gui.patients import PatientListDialog
 from awsapp.gui.sync_dialog import ConflictDialog, SyncDialog
 from awsapp.gui.tasks import Lane
+from awsapp.gui.trash import DeletedPatientsDialog
 from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
 from awsapp.records.store import DatabaseError
@@ -273,6 +274,39 @@ def test_a_patient_the_database_cannot_check_opens_read_only_until_it_can(qtbot,
         assert w.editor.document.patient.visits[0].flexion == 107.0
     finally:
         close_window(w)
+        a.close()
+
+
+def test_a_conflict_copy_is_settled_not_deleted_and_the_trash_marks_one(qtbot, tmp_path,
+                                                                        monkeypatch):
+    a, copy, own = _in_conflict(tmp_path)
+    try:
+        listed = PatientListDialog(a, current_id=own)
+        qtbot.addWidget(listed)
+        listed.show()
+        rows = [listed.list.item(i).text() for i in range(listed.list.count())]
+        listed.list.setCurrentRow(next(i for i, t in enumerate(rows) if "in conflict" in t))
+        asked, told = [], []
+        monkeypatch.setattr(patients.QMessageBox, "question", lambda *args: asked.append(
+            args) or patients.QMessageBox.StandardButton.Yes)
+        monkeypatch.setattr(patients.QMessageBox, "warning",
+                            lambda _parent, _title, text: told.append(text))
+        qtbot.mouseClick(listed.delete_button, Qt.MouseButton.LeftButton, pos=QPoint(8, 8))
+        assert a.list_deleted() == [] and asked == []
+        assert told == ["Ana Novak-Kos is the clinic's version of a patient changed here and "
+                        "at the clinic, kept until the conflict is settled: it is not "
+                        "deleted. Open it and press Settle… (or File ▸ Synchronise with "
+                        "clinic…, Settle conflicts…); the version you do not keep then goes "
+                        "to the trash by itself."]
+
+        a.delete_patient(copy)  # as `awsapp delete` does, or a Delete before this refusal
+        trash = DeletedPatientsDialog(a)
+        qtbot.addWidget(trash)
+        assert trash.list.item(0).text().endswith("   (the clinic's version, in conflict)")
+        resolve_conflict(a, a.load_patient(own).uuid, a.load_patient(own))
+        trash._fill()  # settled: an old version in the trash, no longer in conflict
+        assert "in conflict" not in trash.list.item(0).text()
+    finally:
         a.close()
 
 

@@ -2,7 +2,8 @@
 
 The list comes from `awsapp.records.database.Database.list_patients` (search by name or
 register number, diacritics ignored, the most recently seen first). Delete moves the chosen
-patient to the trash (File ▸ Deleted patients… restores it).
+patient to the trash (File ▸ Deleted patients… restores it); a conflict copy is settled
+instead (_refuse_copy).
 """
 
 from __future__ import annotations
@@ -27,6 +28,11 @@ from awsapp.records.store import DatabaseError
 def aws_filter() -> str:
     """The file dialogs' filter for .aws patient files, in the interface language."""
     return QCoreApplication.translate("PatientListDialog", "AWS patient files (*.aws)")
+
+
+def conflict_mark() -> str:
+    """What follows a conflict copy's line in the patient list and in the trash."""
+    return QCoreApplication.translate("PatientListDialog", "(the clinic's version, in conflict)")
 
 
 class PatientListDialog(QDialog):
@@ -80,7 +86,7 @@ class PatientListDialog(QDialog):
                 text = self.tr("{name}   {number}   — no visit yet").format(
                     name=name, number=s.register_number)
             if s.conflict_copy:  # opened read-only (gui.read_only) until settled
-                text += "   " + self.tr("(the clinic's version, in conflict)")
+                text += "   " + conflict_mark()
             item = QListWidgetItem(text)
             item.setData(Qt.ItemDataRole.UserRole, s.id)
             self.list.addItem(item)
@@ -101,6 +107,8 @@ class PatientListDialog(QDialog):
         if chosen is None or chosen == self._current_id:
             return
         name = self.list.currentItem().text().split("   ")[0]
+        if self._refuse_copy(chosen, name):
+            return
         if QMessageBox.question(self, self.tr("Delete"), self.tr(
                 "Move {0} to the trash? File ▸ Deleted patients… restores it.").format(name)) \
                 != QMessageBox.StandardButton.Yes:
@@ -110,6 +118,25 @@ class PatientListDialog(QDialog):
         except (DatabaseError, LookupError) as exc:
             QMessageBox.warning(self, self.tr("Delete"), str(exc))
         self._fill()
+
+    def _refuse_copy(self, chosen: int, name: str) -> bool:
+        """An unsettled conflict copy is not deleted, and no confirmation is offered: the
+        trash would settle nothing (the sync still holds the laptop's version back and
+        Settle conflicts still lists it), so "delete the clinic's version" would not do
+        what it says. Settle… does, with both versions in sight, and puts the version not
+        kept in the trash itself. True if refused (or the database could not say)."""
+        try:
+            copy = self.db.conflict_copy_of(chosen) is not None
+        except DatabaseError as exc:
+            QMessageBox.warning(self, self.tr("Delete"), str(exc))
+            return True
+        if copy:
+            QMessageBox.warning(self, self.tr("Delete"), self.tr(
+                "{0} is the clinic's version of a patient changed here and at the clinic, "
+                "kept until the conflict is settled: it is not deleted. Open it and press "
+                "Settle… (or File ▸ Synchronise with clinic…, Settle conflicts…); the "
+                "version you do not keep then goes to the trash by itself.").format(name))
+        return copy
 
     def _accept_selected(self) -> None:
         item = self.list.currentItem()

@@ -1,7 +1,8 @@
 """File ▸ Deleted patients…: the trash, where a deleted patient waits to be restored.
 
 A patient deleted in File ▸ Open (or with `awsapp delete ID`) is only marked deleted
-(`Database.delete_patient`); here it comes back with everything it held.
+(`Database.delete_patient`); here it comes back with everything it held. A conflict copy
+not yet settled (`awsapp delete` can move one there) is marked as in the patient list.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from PySide6.QtWidgets import (
 
 from awsapp.records.database import Database
 from awsapp.records.store import DatabaseError
+
+from .patients import conflict_mark
 
 
 class DeletedPatientsDialog(QDialog):
@@ -54,7 +57,8 @@ class DeletedPatientsDialog(QDialog):
         for s in deleted:
             when = s.deleted_at.astimezone().strftime("%d.%m.%Y %H:%M") if s.deleted_at else ""
             item = QListWidgetItem(self.tr("{name}   {number}   — deleted {when}").format(
-                name=s.name or self.tr("(no name)"), number=s.register_number, when=when))
+                name=s.name or self.tr("(no name)"), number=s.register_number, when=when)
+                + ("   " + conflict_mark() if s.conflict_copy else ""))
             item.setData(Qt.ItemDataRole.UserRole, s.id)
             self.list.addItem(item)
         if self.list.count():

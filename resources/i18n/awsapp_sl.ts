@@ -1207,6 +1207,10 @@
         <translation>Premaknem {0} v koš? Datoteka ▸ Izbrisani pacienti… ga obnovi.</translation>
     </message>
     <message>
+        <source>{0} is the clinic&apos;s version of a patient changed here and at the clinic, kept until the conflict is settled: it is not deleted. Open it and press Settle… (or File ▸ Synchronise with clinic…, Settle conflicts…); the version you do not keep then goes to the trash by itself.</source>
+        <translation>{0} je različica ambulante za pacienta, ki je bil spremenjen tu in v ambulanti, shranjena, dokler spor ni razrešen: ni izbrisana. Odprite jo in pritisnite Razreši… (ali Datoteka ▸ Uskladi z ambulanto…, Razreši spore…); različica, ki je ne obdržite, gre nato sama v koš.</translation>
+    </message>
+    <message>
         <source>Open a patient file</source>
         <translation>Odpri datoteko pacienta</translation>
     </message>
