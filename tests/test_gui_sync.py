@@ -172,6 +172,8 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
 
         w.set_language("sl")
         assert w.read_only_hint_action.isVisible()
+        # the line in sight, its text shortened, not in the toolbar's overflow menu
+        qtbot.waitUntil(w.read_only_hint.isVisible, timeout=5000)
         assert w.table.visits[0].edits["flexion"].isReadOnly() and not w.arm.model.isEnabled()
         w.act_save.trigger()  # the refusal in the new language too
         assert w.statusBar().currentMessage().startswith("Samo za branje: to je različica")
@@ -259,6 +261,7 @@ def test_a_patient_the_database_cannot_check_opens_read_only_until_it_can(qtbot,
         w.set_language("sl")  # the line in the new language, asked again
         assert w.unchecked_hint.findChild(QLabel, "unchecked_hint_text").text().startswith(
             "Ni bilo mogoče preveriti")
+        qtbot.waitUntil(w.unchecked_hint.isVisible, timeout=5000)
         w.set_language("en")
         monkeypatch.undo()
         w._recheck.setInterval(20)  # the next try by itself: the laptop's own, editable

@@ -18,7 +18,6 @@ from PySide6.QtWidgets import (
     QApplication,
     QComboBox,
     QFrame,
-    QLabel,
     QLineEdit,
     QPushButton,
 )
@@ -27,7 +26,7 @@ from awsapp.records.patient import Patient
 from awsapp.records.store import DatabaseError
 
 from .fields import DateEdit
-from .toolbar_line import toolbar_line
+from .toolbar_line import set_line_text, toolbar_line
 
 
 class ReadOnlyCopy:
@@ -127,7 +126,7 @@ class ReadOnlyCopy:
         self.read_only_hint_action.setVisible(self._copy_of is not None)
         self.unchecked_hint_action.setVisible(self._copy_unknown is not None)
         if self._copy_unknown is not None:
-            self.unchecked_hint.findChild(QLabel, "unchecked_hint_text").setText(self.tr(
+            set_line_text(self.unchecked_hint, self.tr(
                 "Could not check whether this is the clinic's conflict copy ({0}): "
                 "read-only until it can be checked; trying again.").format(self._copy_unknown))
         for part in (self.header, self.arm, self.table):

@@ -1416,7 +1416,7 @@ Naloži znova pokaže shranjeno različico (vaše spremembe od takrat se zavrže
     </message>
     <message>
         <source>Could not check whether this is the clinic&apos;s conflict copy ({0}): read-only until it can be checked; trying again.</source>
-        <translation>Ni bilo mogoče preveriti, ali je to različica ambulante v sporu ({0}): samo za branje, dokler preverjanje ne uspe; poskušam znova.</translation>
+        <translation>Ni bilo mogoče preveriti, ali je to različica ambulante v sporu ({0}): samo za branje, poskušam znova.</translation>
     </message>
     <message>
         <source>Settle…</source>
