@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import sqlite3
 import stat
 import subprocess
 import sys
@@ -16,6 +17,8 @@ from awsapp.records import aws_file
 from awsapp.records.aws_file import load_patient
 from awsapp.records.database import Database
 from awsapp.records.demo import demo_patient
+from awsapp.records.patient import Patient, Visit
+from awsapp.records.sync import conflicts, resolve_conflict, sync
 from tests.records_samples import typed_patient
 
 
@@ -160,6 +163,85 @@ def test_delete_twice_exits_2(tmp_path, capsys):
     capsys.readouterr()
     assert main(["delete", "1"]) == 2
     assert capsys.readouterr() == ("", "awsapp delete: patient 1 is already in the trash\n")
+
+
+def _in_conflict(tmp_path) -> tuple[Path, int, int]:
+    """A laptop's database file after a sync that kept the clinic's version of a patient
+    (changed here and at the clinic) beside its own: (the file, the copy's id, the
+    laptop's patient's id)."""
+    here, there = tmp_path / "a.sqlite3", tmp_path / "b.sqlite3"
+    with Database(here) as a, Database(there) as b, Database(tmp_path / "s.sqlite3") as s:
+        p = Patient(name="Ana Novak", visits=[Visit(flexion=100.0)])
+        a.save_patient(p)
+        sync(a, s)
+        sync(b, s)
+        mine = a.load_patient(p.id)
+        mine.visits[0].flexion = 105.0  # corrected here; at the clinic, a new surname
+        a.save_patient(mine)
+        theirs = b.load_patient(b.id_of_uuid(p.uuid))
+        theirs.name = "Ana Novak-Kos"
+        b.save_patient(theirs)
+        sync(b, s)
+        assert sync(a, s).conflicts == 1
+        ((own, copy),) = conflicts(a)
+    return here, copy, own
+
+
+def test_delete_refuses_an_unsettled_conflict_copy_exit_2(tmp_path, capsys):
+    """As the window's Delete… does: the trash would settle nothing (the sync still holds
+    the laptop's patient back, Settle conflicts still lists it), so the copy stays where
+    it is and the line says to settle it with the sync."""
+    db_file, copy, own = _in_conflict(tmp_path)
+    capsys.readouterr()
+    assert main(["delete", str(copy), "--db", str(db_file)]) == 2
+    assert capsys.readouterr() == ("", (
+        f"awsapp delete: patient {copy} (Ana Novak-Kos) is the clinic's version of a patient "
+        "in conflict, not yet settled: it is not moved to the trash; settle it with the sync "
+        "(in the window: File > Synchronise with clinic, Settle conflicts), which puts the "
+        "version not kept in the trash\n"))
+    with Database(db_file) as a:
+        assert a.list_deleted() == [] and conflicts(a) == [(own, copy)]
+        mine = a.load_patient(own)
+        resolve_conflict(a, mine.uuid, mine)  # settled: the copy is in the trash by itself
+        assert [s.id for s in a.list_deleted()] == [copy]
+    assert main(["restore", str(copy), "--db", str(db_file)]) == 0  # a patient of its own
+    capsys.readouterr()
+    assert main(["delete", str(copy), "--db", str(db_file)]) == 0
+    assert capsys.readouterr().out.startswith(f"moved patient {copy} (Ana Novak-Kos) to ")
+
+
+def test_delete_of_the_laptops_version_in_conflict_is_not_refused(tmp_path, capsys):
+    db_file, copy, own = _in_conflict(tmp_path)
+    capsys.readouterr()
+    assert main(["delete", str(own), "--db", str(db_file)]) == 0
+    assert capsys.readouterr() == (
+        f"moved patient {own} (Ana Novak) to the trash; `awsapp restore {own}` brings it "
+        "back\n", "")
+
+
+def test_delete_refuses_when_the_database_cannot_say_whether_it_is_a_copy(tmp_path, capsys,
+                                                                       monkeypatch):
+    """A check that fails moves nothing: a copy must not slip into the trash because the
+    database could not answer. Status 1 with the reason, as a database refusing any work;
+    no traceback."""
+    main(["demo", "--out", str(tmp_path / "demo.aws")])
+    main(["import", str(tmp_path / "demo.aws")])
+    capsys.readouterr()
+
+    def locked(_db, _patient_id):
+        raise sqlite3.OperationalError("database is locked")
+
+    monkeypatch.setattr(Database, "_conflict_of", locked)
+    assert main(["delete", "1"]) == 1
+    out, err = capsys.readouterr()
+    assert out == ""
+    assert err.startswith("awsapp delete: patient 1 (V. D.) was not moved to the trash: could "
+                          "not check whether it is the clinic's conflict copy (another "
+                          "program holds the database (tried for ")
+    assert err.endswith(" s))\n") and err.count("\n") == 1
+    monkeypatch.undo()
+    with Database(tmp_path / "data" / "aws.sqlite3") as db:
+        assert db.list_deleted() == []
 
 
 def test_help_lists_the_trash_commands(capsys):
