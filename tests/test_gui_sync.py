@@ -302,7 +302,7 @@ def test_a_conflict_copy_is_settled_not_deleted_and_the_trash_marks_one(qtbot, t
                         "clinic…, Settle conflicts…); the version you do not keep then goes "
                         "to the trash by itself."]
 
-        a.delete_patient(copy)  # as `awsapp delete` does, or a Delete before this refusal
+        a.delete_patient(copy)  # as a Delete or `awsapp delete` did before their refusals
         trash = DeletedPatientsDialog(a)
         qtbot.addWidget(trash)
         assert trash.list.item(0).text().endswith("   (the clinic's version, in conflict)")

@@ -2,7 +2,8 @@
 
 A patient deleted in File ▸ Open (or with `awsapp delete ID`) is only marked deleted
 (`Database.delete_patient`); here it comes back with everything it held. A conflict copy
-not yet settled (`awsapp delete` can move one there) is marked as in the patient list.
+not yet settled (moved there before Delete and `awsapp delete` refused one) is marked as
+in the patient list.
 """
 
 from __future__ import annotations
