@@ -662,11 +662,11 @@ def test_a_base_stored_before_measured_reach_existed_reads_as_the_same_content()
     after the upgrade would look changed in every visit and need the therapist."""
     import json
 
-    from awsapp.records import sync
+    from awsapp.records import sync, sync_merge, sync_state
     from awsapp.records.demo import demo_patient
 
     patient = demo_patient()
     old = json.loads(sync.content_json(patient))
     for visit in old["visits"] + [old["healthy"]]:
         del visit["measured"]
-    assert sync._stripped(json.dumps(old)) == sync._content(patient)
+    assert sync_merge._stripped(json.dumps(old)) == sync_state.content_without_uuid(patient)

@@ -7,6 +7,15 @@ other; changed on both, it is merged three-way against that content when only vi
 added and no header field was changed on both sides, else both versions are kept here as a
 conflict (the server's as a second patient marked conflict_of) for the therapist to resolve.
 
+This module is the exchange itself: reading both sides' changes, deciding each patient,
+pushing, pulling and recording what was done. Its other concerns have modules of their
+own, each to be read without the exchange: the three-way merge's rule (sync_merge.py,
+content only); keeping the server's version as a conflict copy, listing and settling the
+conflicts (sync_conflicts.py, on the laptop alone: the window settles without a sync); and
+what a sync remembers of a patient, its sync_state row, with the content versions are
+compared by (sync_state.py, shared by all three). NoConflictError, conflicts,
+resolve_conflict, merge and content_json stay importable from here.
+
 The state is kept per server under the server's own identity (server_identity(): the uuid
 server-init made, or a stand-in file's own), so the same server reached by a URL, a keyword
 string or a service name is one server. A patient one side cannot take (the laptop's
@@ -26,15 +35,12 @@ every change up to it is applied.
 from __future__ import annotations
 
 import datetime as dt
-import json
 import sqlite3
-import uuid as _uuid
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from urllib.parse import urlsplit, urlunsplit
 
-from . import aws_file
 from .aws_file import PatientDataError
 from .database import Database
 from .patient import Patient
@@ -45,8 +51,27 @@ from .store import (
     PatientDeletedError,
     StaleRevisionError,
     UnknownPatientError,
-    reported_as,
 )
+from .sync_conflicts import (
+    NoConflictError,
+    conflicts,
+    keep_conflict_copy,
+    replace_conflict_copy,
+    resolve_conflict,
+)
+from .sync_merge import merge, merge_base
+from .sync_state import (
+    SyncRecord,
+    content_json,
+    content_without_uuid,
+    patient_from_content,
+    write_record,
+)
+
+__all__ = ["EVERY_CHANGE", "SyncSummary", "open_server", "server_key", "skipped", "sync",
+           # where they were before sync_conflicts, sync_merge and sync_state: importable
+           # from here as well
+           "NoConflictError", "conflicts", "content_json", "merge", "resolve_conflict"]
 
 _REFUSED = (StaleRevisionError, PatientDeletedError)
 EVERY_CHANGE = -1
@@ -77,27 +102,6 @@ class SyncSummary:
     def counts(self) -> dict:
         return {"pushed": self.pushed, "pulled": self.pulled, "conflicts": self.conflicts,
                 "merged": self.merged}
-
-
-class NoConflictError(LookupError):
-    """resolve_conflict for a patient that is not in conflict."""
-
-    def __str__(self) -> str:
-        return f"patient {self.args[0]} is not in conflict"
-
-
-@dataclass(frozen=True)
-class _Record:
-    """A patient's row of sync_state: both sides as they were at its last sync."""
-
-    local_revision: int | None
-    server_revision: int | None
-    deleted: bool
-    base: str | None  # the content (content_json) at the last sync
-    conflict_revision: int | None = None  # the server version held as a conflict copy
-    conflict_deleted: bool | None = None
-    pushing: str | None = None  # the content of a push not yet recorded (_base)
-    pushing_from: str | None = None  # the laptop's content a pushed merge was made from
 
 
 @dataclass(frozen=True)
@@ -138,57 +142,6 @@ def server_key(target: str) -> str:
     if target.startswith("service="):
         return target
     return str(Path(target).resolve())
-
-
-def content_json(patient: Patient) -> str:
-    """A patient's content as text (the .aws patient object), equal for equal content."""
-    return json.dumps(aws_file.patient_dict(patient), ensure_ascii=False, sort_keys=True)
-
-
-def _content(patient: Patient) -> dict:
-    """What two versions of a patient compare by: its .aws content without the uuid."""
-    data = aws_file.patient_dict(patient)
-    del data["uuid"]
-    return data
-
-
-def _patient(data: dict, uuid: str) -> Patient:
-    """A fresh Patient (no id) from a content dict, under `uuid`."""
-    return aws_file.from_document({"format": aws_file.FORMAT, "version": aws_file.VERSION,
-                                   "patient": {**data, "uuid": uuid}})
-
-
-def merge(base: dict, mine: dict, theirs: dict) -> dict | None:
-    """The three-way merge of two versions' content against their common base, or None
-    when it needs the therapist: a header field changed differently on both sides, or a
-    visit of the base changed or removed on either side. Visits only one side added are
-    all kept (mine's order, then theirs' additions); one added identically on both, once."""
-    out = {}
-    for key in (base.keys() | mine.keys() | theirs.keys()) - {"visits"}:
-        b, m, t = base.get(key), mine.get(key), theirs.get(key)
-        if m == t or t == b:
-            out[key] = m
-        elif m == b:
-            out[key] = t
-        else:
-            return None
-    mine_added = _minus(mine["visits"], base["visits"], strict=True)
-    theirs_added = _minus(theirs["visits"], base["visits"], strict=True)
-    if mine_added is None or theirs_added is None:
-        return None
-    out["visits"] = mine["visits"] + _minus(theirs_added, mine_added, strict=False)
-    return out
-
-
-def _minus(items: list, remove: list, strict: bool) -> list | None:
-    """items without remove (as multisets); strict: None if one of remove is not there."""
-    rest = list(items)
-    for item in remove:
-        if item in rest:
-            rest.remove(item)
-        elif strict:
-            return None
-    return rest
 
 
 def sync(laptop: Database, server, *, server_key: str | None = None,
@@ -254,9 +207,9 @@ class _Run:
         self.laptop, self.server, self.key, self.summary = laptop, server, key, summary
         self.complete = True  # every server change up to self.top applied (or in conflict)
         with laptop.transaction() as conn:
-            self.records = {row[0]: _Record(row[1], row[2], bool(row[3]), row[4], row[5],
-                                            None if row[6] is None else bool(row[6]),
-                                            row[7], row[8])
+            self.records = {row[0]: SyncRecord(row[1], row[2], bool(row[3]), row[4], row[5],
+                                               None if row[6] is None else bool(row[6]),
+                                               row[7], row[8])
                             for row in conn.execute(
                                 "SELECT uuid, local_revision, server_revision, deleted, base,"
                                 " conflict_revision, conflict_deleted, pushing, pushing_from "
@@ -335,7 +288,7 @@ class _Run:
         return uuid
 
     @staticmethod
-    def _changed(change, rec: _Record | None, local: bool) -> bool:
+    def _changed(change, rec: SyncRecord | None, local: bool) -> bool:
         if rec is None:
             return True
         revision = rec.local_revision if local else rec.server_revision
@@ -387,7 +340,7 @@ class _Run:
         deleted = sid in {s.id for s in self.server.list_deleted()}
         return _Side(sid, revision, deleted)
 
-    def _push(self, uuid: str, rec: _Record | None, local: _Side, remote: _Side | None) -> None:
+    def _push(self, uuid: str, rec: SyncRecord | None, local: _Side, remote: _Side | None) -> None:
         patient = self.laptop.load_patient(local.id)
         content = content_json(patient)
         write = rec is None or rec.base != content
@@ -406,131 +359,92 @@ class _Run:
                 self._both(uuid, rec, local, now)
             return
         with self.laptop.transaction() as conn:
-            self._record(conn, uuid, _Record(patient.revision, revision, local.deleted, content))
+            self._record(conn, uuid, SyncRecord(patient.revision, revision, local.deleted, content))
         self.summary.pushed += 1
 
-    def _pull(self, uuid: str, rec: _Record | None, local: _Side | None, remote: _Side) -> None:
+    def _pull(self, uuid: str, rec: SyncRecord | None, local: _Side | None, remote: _Side) -> None:
         patient = self.server.load_patient(remote.id)
         content = content_json(patient)
         try:
             with self.laptop.transaction() as conn:
                 _, revision = _apply(self.laptop, local, patient, remote.deleted,
                                      rec is None or rec.base != content, on_laptop=True)
-                self._record(conn, uuid, _Record(revision, patient.revision, remote.deleted,
-                                                 content))
+                self._record(conn, uuid, SyncRecord(revision, patient.revision,
+                                                    remote.deleted, content))
         except _REFUSED:  # saved here meanwhile in a window: the next sync sees both
             self.complete = False
             return
         self.summary.pulled += 1
 
-    def _both(self, uuid: str, rec: _Record | None, local: _Side, remote: _Side) -> None:
+    def _both(self, uuid: str, rec: SyncRecord | None, local: _Side, remote: _Side) -> None:
         mine = self.laptop.load_patient(local.id)
         theirs = self.server.load_patient(remote.id)
         local = _Side(local.id, mine.revision, local.deleted)  # as loaded: the merge's
         remote = _Side(remote.id, theirs.revision, remote.deleted)  # revision checks
-        if _content(mine) == _content(theirs) and local.deleted == remote.deleted:
+        if (content_without_uuid(mine) == content_without_uuid(theirs)
+                and local.deleted == remote.deleted):
             with self.laptop.transaction() as conn:  # the same change, or a push not recorded
-                self._record(conn, uuid, _Record(mine.revision, theirs.revision,
-                                                 local.deleted, content_json(mine)))
+                self._record(conn, uuid, SyncRecord(mine.revision, theirs.revision,
+                                                    local.deleted, content_json(mine)))
             return
-        base = _base(rec, theirs)
+        base = merge_base(rec, theirs)
         merged = None
         if base is not None and not (local.deleted or remote.deleted):
-            merged = merge(base, _content(mine), _content(theirs))
+            merged = merge(base, content_without_uuid(mine), content_without_uuid(theirs))
         if merged is None:
             self._conflict(uuid, rec, theirs, remote.deleted)
             return
-        patient = _patient(merged, uuid)
+        patient = patient_from_content(merged, uuid)
         content = content_json(patient)
         try:
             server_revision = theirs.revision
-            if merged != _content(theirs):
+            if merged != content_without_uuid(theirs):
                 self._pushing(uuid, rec, content, content_json(mine))
                 _, server_revision = _apply(self.server, remote, patient, False, True,
                                             on_laptop=False)
             with self.laptop.transaction() as conn:
                 _, revision = _apply(self.laptop, local, patient, False,
-                                     merged != _content(mine), on_laptop=True)
-                self._record(conn, uuid, _Record(revision, server_revision, False, content))
+                                     merged != content_without_uuid(mine), on_laptop=True)
+                self._record(conn, uuid, SyncRecord(revision, server_revision, False, content))
         except _REFUSED:  # one side changed again meanwhile: the next sync decides anew
             self.complete = False
             return
-        if merged == _content(mine):  # the server held only this laptop's unrecorded push
+        if merged == content_without_uuid(mine):  # the server held only this laptop's push
             self.summary.pushed += 1
         else:
             self.summary.merged += 1
 
-    def _pushing(self, uuid: str, rec: _Record | None, content: str, made_from: str | None):
+    def _pushing(self, uuid: str, rec: SyncRecord | None, content: str, made_from: str | None):
         """Note what is about to be pushed (and the laptop's content it was merged from),
         so that a push whose record a kill or a lost connection prevented is recognised
-        next time as this laptop's own (_base), not as someone else's change."""
-        rec = rec or _Record(None, None, False, None)
+        next time as this laptop's own (merge_base), not as someone else's change."""
+        rec = rec or SyncRecord(None, None, False, None)
         with self.laptop.transaction() as conn:
             self._record(conn, uuid, replace(rec, pushing=content, pushing_from=made_from))
 
-    def _conflict(self, uuid: str, rec: _Record | None, theirs: Patient, deleted: bool) -> None:
-        """Keep the server's version beside the laptop's, as a patient of its own marked
-        conflict_of; the laptop's version and its sync state stay as they are."""
-        copy = _patient(_content(theirs), str(_uuid.uuid4()))
-        rec = rec or _Record(None, None, False, None)
-        with self.laptop.transaction() as conn:
-            self.laptop.save_patient(copy)
-            conn.execute("UPDATE patients SET conflict_of = ? WHERE id = ?", (uuid, copy.id))
-            self._record(conn, uuid, _Record(rec.local_revision, rec.server_revision,
-                                             rec.deleted, rec.base, theirs.revision, deleted))
+    def _conflict(self, uuid: str, rec: SyncRecord | None, theirs: Patient,
+                  deleted: bool) -> None:
+        """Keep the server's version as a conflict copy (sync_conflicts)."""
+        self.records[uuid] = keep_conflict_copy(self.laptop, self.key, uuid, rec, theirs,
+                                                deleted)
         self.summary.conflicts += 1
 
-    def _refresh_conflict(self, uuid: str, rec: _Record, rc) -> None:
+    def _refresh_conflict(self, uuid: str, rec: SyncRecord, rc) -> None:
         """The server changed again while the patient is in conflict: its copy is replaced
-        by the newest server version, so the therapist settles against that one and the
-        change is not skipped when the change number moves past it."""
+        by the newest server version (sync_conflicts), so the change is not skipped when
+        the change number moves past it."""
         sid = self.server.id_of_uuid(uuid)
         if sid is None:  # purged on the server meanwhile: the next sync sees it
             self.complete = False
             return
         theirs = self.server.load_patient(sid)
-        with self.laptop.transaction() as conn:
-            conn.execute("DELETE FROM patients WHERE conflict_of = ?", (uuid,))
-            self._conflict(uuid, rec, theirs, rc.deleted)
+        self.records[uuid] = replace_conflict_copy(self.laptop, self.key, uuid, rec, theirs,
+                                                   rc.deleted)
+        self.summary.conflicts += 1
 
-    def _record(self, conn, uuid: str, rec: _Record) -> None:
-        _write_record(conn, uuid, self.key, rec)
+    def _record(self, conn, uuid: str, rec: SyncRecord) -> None:
+        write_record(conn, uuid, self.key, rec)
         self.records[uuid] = rec
-
-
-def _base(rec: _Record | None, theirs: Patient) -> dict | None:
-    """The content both versions come from, for the three-way merge: the last sync's, or,
-    when the server holds exactly what this laptop was pushing when it was interrupted,
-    the laptop's content that push was made from. None: no common base (never synced)."""
-    if rec is None:
-        return None
-    text = rec.base
-    if rec.pushing is not None and _stripped(rec.pushing) == _content(theirs):
-        text = rec.pushing_from or rec.pushing
-    return None if text is None else _stripped(text)
-
-
-def _stripped(text: str) -> dict:
-    """A stored content without its uuid, read back through the current format, so that a
-    base stored by an earlier version (before a field such as a visit's "measured" was
-    added) equals the same content now instead of looking changed on both sides."""
-    data = json.loads(text)
-    try:
-        return _content(_patient({k: v for k, v in data.items() if k != "uuid"},
-                                 data.get("uuid") or "00000000-0000-4000-8000-000000000000"))
-    except aws_file.PatientDataError:
-        del data["uuid"]
-        return data
-
-
-def _write_record(conn, uuid: str, key: str, rec: _Record) -> None:
-    conn.execute("INSERT OR REPLACE INTO sync_state (uuid, server, local_revision, "
-                 "server_revision, deleted, base, conflict_revision, conflict_deleted, "
-                 "pushing, pushing_from) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                 (uuid, key, rec.local_revision, rec.server_revision, int(rec.deleted),
-                  rec.base, rec.conflict_revision,
-                  None if rec.conflict_deleted is None else int(rec.conflict_deleted),
-                  rec.pushing, rec.pushing_from))
 
 
 def _unmoved(db, side: _Side) -> None:
@@ -546,7 +460,7 @@ def _apply(db, side: _Side | None, patient: Patient, deleted: bool, write: bool,
     content (if `write`) and trash state; returns its (id, revision) there. The content is
     written only from the revision `side` holds, so a change made there meanwhile is refused
     (StaleRevisionError) rather than overwritten, and a new patient keeps its uuid."""
-    fresh = _patient(_content(patient), patient.uuid)
+    fresh = patient_from_content(content_without_uuid(patient), patient.uuid)
     if side is None:
         db.save_patient(fresh, keep_uuid=True)
         side = _Side(fresh.id, fresh.revision, False)
@@ -565,48 +479,3 @@ def _apply(db, side: _Side | None, patient: Patient, deleted: bool, write: bool,
     if deleted and not in_trash:
         db.delete_patient(side.id)
     return side.id, revision
-
-
-@reported_as("The conflicts could not be read")
-def conflicts(laptop: Database) -> list[tuple[int, int]]:
-    """The patients in conflict: (id of the laptop's version, id of the server's version
-    kept beside it), for the window to show side by side."""
-    with laptop._transaction("BEGIN") as conn:  # a reader: never queues behind a writer
-        return conn.execute("SELECT o.id, c.id FROM patients c JOIN patients o ON "
-                            "o.uuid = c.conflict_of ORDER BY o.id").fetchall()
-
-
-@reported_as("The conflict could not be resolved")
-def resolve_conflict(laptop: Database, uuid: str, chosen: Patient) -> int:
-    """Settle the conflict of the patient `uuid` with the version the therapist chose or
-    merged: it replaces the laptop's version (same id and uuid, back from the trash if it
-    was there), the server's copy goes to the trash (still there to look at, never synced),
-    and the sync state now says the server's version was seen, so the next sync pushes
-    `chosen` over exactly that server revision.
-    chosen.revision is the laptop version's revision the dialog was opened on: a save
-    made meanwhile (another window or program) is not overwritten, StaleRevisionError.
-    Returns the patient's id; NoConflictError if it is not in conflict, DatabaseError if the
-    database refuses (nothing is changed then). One transaction."""
-    with laptop.transaction() as conn:
-        row = conn.execute("SELECT server, conflict_revision, conflict_deleted FROM "
-                           "sync_state WHERE uuid = ? AND conflict_revision IS NOT NULL",
-                           (uuid,)).fetchone()
-        copy = conn.execute("SELECT id FROM patients WHERE conflict_of = ?",
-                            (uuid,)).fetchone()
-        original = laptop.id_of_uuid(uuid)
-        if row is None or copy is None or original is None:
-            raise NoConflictError(uuid)
-        theirs = laptop.load_patient(copy[0])
-        base = content_json(_patient(_content(theirs), uuid))
-        if original in {s.id for s in laptop.list_deleted()}:
-            laptop.restore_patient(original)
-        patient = _patient(_content(chosen), uuid)
-        laptop.update_from(patient, original, revision=chosen.revision)
-        # settled: kept in the trash with its visits, to look at again, never synced
-        conn.execute("UPDATE patients SET conflict_of = NULL, settled_of = ? WHERE id = ?",
-                     (uuid, copy[0]))
-        if copy[0] not in {s.id for s in laptop.list_deleted()}:
-            laptop.delete_patient(copy[0])
-        _write_record(conn, uuid, row[0], _Record(None, row[1], bool(row[2]), base))
-    chosen.id, chosen.uuid, chosen.revision = original, uuid, patient.revision
-    return original
