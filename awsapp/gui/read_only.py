@@ -74,12 +74,13 @@ class ReadOnlyCopy:
     def _settled_copy_shown(self) -> bool:
         """After a sync, a conflict copy on the sheet may be gone: settled (it is in the
         trash now), the laptop's patient holding what was chosen is shown; replaced by a
-        newer server version (records.sync makes a new copy when the server changed
-        again, under a new uuid and perhaps the same id), the new copy is shown, read-only.
+        newer server version (a sync makes a new copy, records.sync_conflicts, when the
+        server changed again, under a new uuid and perhaps the same id), the new copy is
+        shown, read-only.
         True if the sheet changed."""
         if self._copy_of is None:  # no copy (or not known to be one: _check_copy_again)
             return False
-        from awsapp.records.sync import conflicts
+        from awsapp.records.sync_conflicts import conflicts
 
         try:
             if self.db.id_of_uuid(self.patient.uuid) == self.patient.id and \

@@ -1,8 +1,9 @@
 """File ▸ Synchronise with clinic…: push this laptop's changes to the clinic's server and
 pull everyone else's (`awsapp.records.sync`), with progress and Cancel; then settle the
-patients changed on both sides, choosing or merging their visits, with every field of both
-versions side by side (awsapp.records.conflict_fields). The patients a sync had to skip
-are listed with one line why (the sync log), until a sync takes them.
+patients changed on both sides (`awsapp.records.sync_conflicts`), choosing or merging
+their visits, with every field of both versions side by side
+(awsapp.records.conflict_fields). The patients a sync had to skip are listed with one
+line why (the sync log), until a sync takes them.
 
 The sync runs in the window's "sync" lane (a worker thread): the window stays usable, and
 a patient pulled while it is open meets the form's next save as a save made elsewhere.
@@ -198,7 +199,7 @@ class SyncDialog(QDialog):
         self.status.setText(self.tr("Cancelled."))
 
     def _show_conflicts(self) -> None:
-        from awsapp.records.sync import conflicts
+        from awsapp.records.sync_conflicts import conflicts
 
         try:
             count = len(conflicts(self.laptop))
@@ -227,7 +228,7 @@ class SyncDialog(QDialog):
     def settle_conflicts(self) -> None:
         """One dialog per patient changed on both sides, until they are settled or the
         therapist stops."""
-        from awsapp.records.sync import conflicts, resolve_conflict
+        from awsapp.records.sync_conflicts import conflicts, resolve_conflict
 
         for original_id, other_id in conflicts(self.laptop):
             try:

@@ -255,7 +255,7 @@ class Database(PatientStore):
         return row[0] if row else None
 
     def _refuse_conflict_copy(self, patient_id: int) -> None:
-        """ConflictCopyError for a conflict copy not yet settled (awsapp.records.sync)."""
+        """ConflictCopyError for a conflict copy not yet settled (records.sync_conflicts)."""
         if self._conflict_of(patient_id) is not None:
             raise ConflictCopyError(patient_id)
 
