@@ -43,13 +43,13 @@ from .params import DEG, MODEL_NO_GIRDLE, P_AM, P_AMAX, P_DF, P_DH, P_DSG, P_EM,
 
 BOUND_SAMPLES = 8
 """Samples of the first pass around the circle (every 45°); finer passes only where the
-bound needs them. 8 first samples and 7 halvings took the least time of 6-36 and 3-7 on
+bound needs them. 8 first samples and 10 halvings took the least time of 6-36 and 3-12 on
 three cohort rows (docs/cohorts.md)."""
 
-BOUND_DEPTH = 7
-"""How often an interval may be halved (to 45°/128 ≈ 0.35°)."""
+BOUND_DEPTH = 10
+"""How often an interval may be halved (to 45°/1024 ≈ 0.04°)."""
 
-BOUND_EVALS = 240
+BOUND_EVALS = 300
 """Most samples one proof may take before the point goes to the full test."""
 
 ROUNDING_DEG = 1e-3
