@@ -48,6 +48,19 @@ def _reachable(runner, test, pts, span):
     return out
 
 
+def _reachable_in_order(runner, test, origin, h, pts, span):
+    """`_reachable` of random points, tested cube by cube: the exact test starts each point
+    where the last reachable one was reached (`inverse.reachable_points`), which pays off
+    for neighbours only. The answers are the same in any order."""
+    cells = np.floor((pts - origin) / h).astype(np.int64)
+    cells -= cells.min(axis=0) if len(cells) else 0
+    size = int(cells.max()) + 1 if len(cells) else 1
+    order = np.argsort((cells[:, 0] * size + cells[:, 1]) * size + cells[:, 2], kind="stable")
+    hit = np.empty(len(pts), dtype=np.uint8)
+    hit[order] = _reachable(runner, test, np.ascontiguousarray(pts[order]), span)
+    return hit
+
+
 LEVEL0_CELL_BYTES = 5 + 48 * 0.55
 """Peak bytes per level-0 cube while first_level classifies them, once the corner points are
 freed: the corner mask, a product, the hit and kept bools, their union, and argwhere's
@@ -351,8 +364,9 @@ def stratified_volume(runner, test, origin, h, strata: Strata, surface_masks: np
         draws = [(s, want[s.name] - s.n) for s in strata_list if want[s.name] > s.n]
         if draws:
             drawn_now = [s.draw(k) for s, k in draws]
-            hit = _reachable(runner, test, np.concatenate([d[0] for d in drawn_now]),
-                             (lo, lo + (hi - lo) / 2))
+            hit = _reachable_in_order(runner, test, origin, h,
+                                      np.concatenate([d[0] for d in drawn_now]),
+                                      (lo, lo + (hi - lo) / 2))
             lo += (hi - lo) / 2
             at = 0
             for (s, k), (_, control) in zip(draws, drawn_now, strict=True):

@@ -66,9 +66,9 @@ def _slack(v, lo, hi):
     """How far angle v lies inside [lo, hi] (degrees), v read modulo 360°: at least
     `limits.wrap_slack`, which reads v in three turns only, and equal to it at the kernels'
     own angles; Lipschitz in v, lo and hi wherever they are (lifted readings of A)."""
-    d = (v - 0.5 * (lo + hi)) % 360.0
-    if d > 180.0:
-        d -= 360.0
+    d = v - 0.5 * (lo + hi)
+    if abs(d) > 180.0:  # seldom: the kernels' angles and their lifts lie within a turn or two
+        d -= 360.0 * math.floor(d / 360.0 + 0.5)
     return 0.5 * (hi - lo) - abs(d)
 
 
@@ -97,6 +97,13 @@ def _f2(lat):
 
 
 @njit(nogil=True, cache=True, inline="always")
+def _turned(angle):
+    """The angle half a turn on, within [-180°, 180°]: atan2(-y, -x) of atan2(y, x), up to
+    rounding (far below ROUNDING_DEG)."""
+    return angle - 180.0 if angle > 0.0 else angle + 180.0
+
+
+@njit(nogil=True, cache=True, inline="always")
 def _sample(P, geo, wx, wy, wz, psi, use_r, row):
     """The pose at psi into row (ROW); returns its best joint slack over both readings.
     (wx, wy, wz): the wrist relative to the shoulder."""
@@ -107,7 +114,7 @@ def _sample(P, geo, wx, wy, wz, psi, use_r, row):
     uz = cosal * geo[4] + sinal * (cp * geo[7] + sp * geo[10])
     row[0] = psi
     row[1] = math.atan2(-ux, -uz) / DEG
-    row[2] = math.atan2(ux, uz) / DEG
+    row[2] = _turned(row[1])
     row[3] = math.asin(min(1.0, max(-1.0, uy))) / DEG
     if use_r:  # the humeral frame as `inverse.pose_margin` builds it
         dh, df, sin_e, cos_e = P[P_DH], P[P_DF], geo[11], geo[13]
@@ -116,7 +123,7 @@ def _sample(P, geo, wx, wy, wz, psi, use_r, row):
         yz = ((wz - dh * uz) / df + sin_e * uz) / cos_e
         xy = yx * uz - yz * ux  # (Q ey × Q ez)_y with Q ez = -u
         row[4] = math.atan2(xy, yy) / DEG
-        row[5] = math.atan2(-xy, -yy) / DEG
+        row[5] = _turned(row[4])
     else:
         row[4] = row[5] = 0.0
     row[6], row[7] = _slacks(P, row[1], row[3], row[4], use_r)

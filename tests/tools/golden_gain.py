@@ -24,7 +24,6 @@ from numba import njit
 sys.path.insert(0, os.path.dirname(__file__))
 import row_profile as RP  # noqa: E402
 
-from awsapp.engine import continuum as C  # noqa: E402
 from awsapp.engine import inverse as I  # noqa: E402
 from awsapp.engine import volume as V  # noqa: E402
 from awsapp.engine.params import P_RSCAN_HI, P_RSCAN_LO  # noqa: E402
@@ -113,11 +112,11 @@ def row_points(arm, settings):
     """The points the converged method tests on one row (row_profile's recorder)."""
     RP._RECORD.clear()
     RP._LEVEL[0] = 0
-    C._reachable = RP._recording
+    RP.record_stages()
     try:
         V.compute_volume(arm, settings, threads=1, display_points=20000)
     finally:
-        C._reachable = RP._original
+        RP.stop_recording()
     return np.ascontiguousarray(np.concatenate([pts for _, pts, _ in RP._RECORD]))
 
 

@@ -31,11 +31,11 @@ from awsapp.engine.settings import Settings
 _RECORD: list = []
 _LEVEL = [0]  # refine calls so far in this compute
 _original = C._reachable
+_original_in_order = C._reachable_in_order
 
 
-def _stage() -> str:
+def _stage(frame) -> str:
     """Name the stage from the caller of continuum._reachable."""
-    frame = sys._getframe(2)
     name, local = frame.f_code.co_name, frame.f_locals
     if name == "first_level":
         return "level-0 corners"
@@ -51,18 +51,42 @@ def _stage() -> str:
     return name
 
 
+def _recording_in_order(runner, test, origin, h, pts, span):
+    """The Monte Carlo's rounds (tested cube by cube), recorded in the order drawn."""
+    C._reachable = _original
+    try:
+        out = _original_in_order(runner, test, origin, h, pts, span)
+    finally:
+        C._reachable = _recording
+    return _record(sys._getframe(1), pts, out)
+
+
 def _recording(runner, test, pts, span):
-    out = _original(runner, test, pts, span)
-    draws = sys._getframe(1).f_locals.get("draws")
-    if sys._getframe(1).f_code.co_name == "stratified_volume" and draws is not None:
+    return _record(sys._getframe(1), pts, _original(runner, test, pts, span))
+
+
+def _record(caller, pts, out):
+    draws = caller.f_locals.get("draws")
+    if caller.f_code.co_name == "stratified_volume" and draws is not None:
         at = 0  # one round tests the points of several strata at once
         for stratum, k in draws:
             _RECORD.append((f"MC {stratum.name}", np.array(pts[at:at + k]),
                             out[at:at + k].copy()))
             at += k
         return out
-    _RECORD.append((_stage(), np.array(pts), out.copy()))
+    _RECORD.append((_stage(caller), np.array(pts), out.copy()))
     return out
+
+
+def record_stages() -> None:
+    """Record every exact test of the computations that follow (undo: `stop_recording`)."""
+    C._reachable = _recording
+    C._reachable_in_order = _recording_in_order
+
+
+def stop_recording() -> None:
+    C._reachable = _original
+    C._reachable_in_order = _original_in_order
 
 
 def rows(n: int) -> list:
@@ -81,13 +105,13 @@ def rows(n: int) -> list:
 def profile(arm, settings: Settings) -> dict:
     _RECORD.clear()
     _LEVEL[0] = 0
-    C._reachable = _recording
+    record_stages()
     try:
         start = time.process_time()
         result = V.compute_volume(arm, settings, threads=1, display_points=20000)
         total_cpu = time.process_time() - start
     finally:
-        C._reachable = _original
+        stop_recording()
     prob = V._Problem(arm, settings, 1)
     test = prob.reach_test()
     P = prob.P
