@@ -208,16 +208,21 @@ def test_a_conflict_copy_is_shown_read_only_and_its_line_opens_the_sync(qtbot, t
         assert w.statusBar().currentMessage() == ("The conflict is settled: this is the "
                                                   "patient as kept")
         assert not w.read_only_hint_action.isVisible()
-        cell = w.table.visits[0].edits["flexion"]
-        assert not cell.isReadOnly() and w.arm.model.isEnabled() and w.add_row_button.isEnabled()
-        assert w.table.visits[0].date.calendar_action.isEnabled()
-        focus(qtbot, cell)
-        cell.selectAll()
-        qtbot.keyClicks(cell, "107")
-        assert w.editor.document.patient.visits[0].flexion == 107.0
+        assert w.arm.model.isEnabled() and w.table.visits[0].date.calendar_action.isEnabled()
+        _edit_first_flexion(qtbot, w)
     finally:
         close_window(w)
         a.close()
+
+
+def _edit_first_flexion(qtbot, w):
+    """The first visit's Fl. takes keys again and the document gets them."""
+    cell = w.table.visits[0].edits["flexion"]
+    assert not cell.isReadOnly() and w.add_row_button.isEnabled()
+    focus(qtbot, cell)
+    cell.selectAll()
+    qtbot.keyClicks(cell, "107")
+    assert w.editor.document.patient.visits[0].flexion == 107.0
 
 
 def _locked(_patient_id):
@@ -269,12 +274,7 @@ def test_a_patient_the_database_cannot_check_opens_read_only_until_it_can(qtbot,
         assert not w.unchecked_hint_action.isVisible()
         assert w.statusBar().currentMessage() == ("Checked: this patient is not a conflict "
                                                   "copy and can be edited")
-        cell = w.table.visits[0].edits["flexion"]
-        assert not cell.isReadOnly() and w.add_row_button.isEnabled()
-        focus(qtbot, cell)
-        cell.selectAll()
-        qtbot.keyClicks(cell, "107")
-        assert w.editor.document.patient.visits[0].flexion == 107.0
+        _edit_first_flexion(qtbot, w)
     finally:
         close_window(w)
         a.close()
