@@ -23,6 +23,7 @@ CASES = {
     "stiff": ((105, 30, 50, 0, 5, 35), 158, "simplified"),
     "frozen": ((60, 15, 45, 5, 10, 20), 171, "simplified"),
     "savic": ((125, 40, 110, 25, 50, 45), 165, "no-girdle"),
+    "full_abduction": ((170, 45, 180, 20, 85, 50), 175, "simplified"),
 }
 
 
@@ -87,7 +88,8 @@ def test_a_proof_holds_against_brute_force_and_the_full_search(name):
         proved += 1
         brute = _brute_joint_slack(P, geo, (x, y, z))
         assert brute < 0.0, (x, y, z, brute)
-        assert brute <= bound + 1e-9  # the bound is an upper bound of every sample
+        if P[P_AMAX] < 180.0:  # at 180° the slack past the cut tends to -0, below any bound
+            assert brute <= bound + 1e-9  # the bound is an upper bound of every sample
         assert inverse.fibre_search(P, x, y, z, geo)[0] < 0.0  # the full search agrees
         assert inverse.reach_margin(P, x, y, z) < 0.0
     assert proved > 100 and unproved > 100  # both answers occur on every case
@@ -125,3 +127,48 @@ def test_the_proof_is_used_only_in_the_order_that_allows_it():
         searched += 1
         assert inverse.reach_margin(P, x, y, z) == inverse.fibre_search(P, x, y, z, geo)[0]
     assert searched > 100
+
+
+def _full_search(P, x, y, z):
+    """The answer of the walk alone, as `inverse.reach_margin` gave it before the proof."""
+    geo = np.empty(16)
+    no_fibre, margin = inverse.fibre_geometry(P, x, y, z, geo)
+    if no_fibre:
+        return margin >= 0.0
+    if not P[9] - 1e-3 <= geo[12] <= P[10] + 1e-3:
+        return False
+    return inverse.fibre_search(P, x, y, z, geo)[0] >= 0.0
+
+
+def test_the_cut_of_a_full_abduction_keeps_the_answers_of_the_sagittal_plane(tmp_path):
+    """With abduction 180°, the walk reads A = -180° on the shoulder's sagittal plane (the
+    humerus' x exactly 0.0), where the coupled limits are those of -180°: some corners of
+    the plane count as reached (margin 0.0). The proof past the cut leaves that plane to
+    the walk, so these answers stay; elsewhere it decides the cut's points. Every corner of
+    the plane at the level-1 spacing of a cohort row with abduction 180° answers as the
+    walk alone does (bench.cohort_csv's patient 7, as docs/cohorts.md measured)."""
+    import csv
+
+    from awsapp.bench import cohort_csv
+    from awsapp.engine.inputs import parse_sheet
+    from awsapp.engine.volume import _Problem
+
+    cohort_csv(tmp_path / "in.csv", 71)
+    row = list(csv.DictReader(open(tmp_path / "in.csv")))[70]
+    keys = ("flexion", "retroflexion", "abduction", "adduction", "external_rotation",
+            "internal_rotation")
+    inputs = parse_sheet({**{k: float(row[k]) for k in keys},
+                          "height_cm": float(row["height_cm"]), "side": row["side"]})
+    assert inputs.limits.AM == 180.0
+    prob = _Problem(inputs, Settings(), 1)
+    P, h = prob.P, prob.h0 / 2
+    steps = np.arange(2 * prob.n0 + 1)
+    plane = prob.origin[0] + steps * h
+    i = int(np.argmin(np.abs(plane + P[11])))
+    assert plane[i] == -P[11]  # the lattice holds the shoulder's own plane
+    yz = prob.origin[1:] + np.stack(np.meshgrid(steps, steps, indexing="ij"), -1) * h
+    pts = np.concatenate([np.full((yz[..., 0].size, 1), plane[i]), yz.reshape(-1, 2)], 1)
+    old = np.array([_full_search(P, *p) for p in pts])
+    new = np.array([inverse.reach_margin(P, *p) >= 0.0 for p in pts])
+    assert np.flatnonzero(old != new).tolist() == []
+    assert 0 < old.sum() < len(old)

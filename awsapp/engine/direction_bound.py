@@ -145,7 +145,7 @@ def _lifts(v0, v1, half):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _reading_bound(P, use_r, a0, f0, r0, a1, f1, r1, raw, lf, la, lr, width):
+def _reading_bound(P, use_r, a0, f0, r0, a1, f1, r1, raw, lf, la, lr, width, open_cut):
     """Bound of one Euler reading's joint slack over an interval of psi, for every reading
     of A and F the interval can reach. raw: the ends' own slacks (AF, joint, AF, joint),
     which serve where the readings do not turn. lf, la, lr: the speeds (degrees per radian
@@ -173,12 +173,39 @@ def _reading_bound(P, use_r, a0, f0, r0, a1, f1, r1, raw, lf, la, lr, width):
                 slope_f = 5.0 / 9.0 + 5.0 * a_top / 810.0 if coupled else 0.0
                 speed = lr + slope_a * la + slope_f * lf
                 bound = min(bound, 0.5 * (j0 + j1 + speed * width))
+            if bound >= -ROUNDING_DEG and _beyond_abduction(P, 0.5 * (a0m + a1m),
+                                                           0.5 * la * width, open_cut):
+                bound = -2.0 * ROUNDING_DEG  # every A this reading takes is out of range
             best = max(best, bound)
     return best
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _interval_bound(P, geo, use_r, r0, r1, raw):
+def _beyond_abduction(P, mid, half, open_cut):
+    """Whether every A a reading can take within half of mid, as the kernels read it (in
+    (-180°, 180°]), lies beyond the abduction range, where the slack is below zero.
+
+    With an abduction range that ends at 180°, the slack of an A just past -180° (which
+    wraps to just past 180°) tends to zero at the cut, so no Lipschitz bound proves it
+    negative there, and a point whose fibre crosses the cut keeps its best slack at -0
+    (2 000 tests of a cohort row with abduction 180°). It is below zero all the same for
+    the kernels' readings of A, which are open at -180°, except where the walk meets the
+    cut exactly: on the shoulder's sagittal plane (where lattice corners lie) it reads A as
+    -180° with the coupled limits of -180°, and some such corners count as reached (margin
+    0.0). So open_cut (the point is off that plane) is required; off it the walk never met
+    the cut exactly in the 357 000 points of eight rows with abduction 180° (docs/cohorts.md)."""
+    lo, hi = max(mid - half, -180.0), min(mid + half, 180.0)
+    a_lo, a_hi = P[P_AM], P[P_AMAX]
+    if lo > hi:
+        return False
+    past_cut = open_cut and a_hi >= 180.0 and mid - half <= -180.0
+    below = hi < a_lo - ROUNDING_DEG and (lo > a_hi - 360.0 + ROUNDING_DEG or past_cut)
+    above = lo > a_hi + ROUNDING_DEG and hi < a_lo + 360.0 - ROUNDING_DEG
+    return below or above
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _interval_bound(P, geo, use_r, r0, r1, raw, open_cut):
     """Upper bound (degrees) of the joint slack over the interval between samples r0, r1."""
     width = r1[0] - r0[0]
     lf = geo[1] / DEG  # F's speed: the humerus direction moves sin(alpha) per radian
@@ -192,10 +219,10 @@ def _interval_bound(P, geo, use_r, r0, r1, raw):
     lr = abs(geo[0]) / DEG + la * math.sin(top * DEG)
     raw[0], raw[1], raw[2], raw[3] = r0[6], r0[7], r1[6], r1[7]
     first = _reading_bound(P, use_r, r0[1], r0[3], r0[4], r1[1], r1[3], r1[4], raw,
-                           lf, la, lr, width)
+                           lf, la, lr, width, open_cut)
     raw[0], raw[1], raw[2], raw[3] = r0[8], r0[9], r1[8], r1[9]
     return max(first, _reading_bound(P, use_r, r0[2], _f2(r0[3]), r0[5], r1[2],
-                                     _f2(r1[3]), r1[5], raw, lf, la, lr, width))
+                                     _f2(r1[3]), r1[5], raw, lf, la, lr, width, open_cut))
 
 
 @njit(nogil=True, cache=True)
@@ -207,6 +234,7 @@ def direction_bound(P, geo, x, y, z):
     # the rotation's reading needs one elbow branch and a bent elbow
     use_r = P[P_EM] >= -90.0 and abs(geo[13]) > 1e-6
     wx, wy, wz = x + P[P_DSG], y, z
+    open_cut = abs(wx) > 1e-9 * (abs(wy) + abs(wz))  # off the shoulder's sagittal plane
     n = BOUND_SAMPLES
     first = np.empty((n + 1, ROW))
     for k in range(n):
@@ -231,7 +259,7 @@ def direction_bound(P, geo, x, y, z):
     while top > 0:
         top -= 1
         r0, r1 = stack[2 * top], stack[2 * top + 1]
-        bound = _interval_bound(P, geo, use_r, r0, r1, raw)
+        bound = _interval_bound(P, geo, use_r, r0, r1, raw, open_cut)
         if bound < -ROUNDING_DEG:
             best = max(best, bound)
             continue
