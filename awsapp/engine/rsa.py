@@ -122,8 +122,11 @@ def lattice_reached(reached, dirs: np.ndarray) -> np.ndarray:
         for dk in range(-1, 3):
             count += value[rows, (k + dk) % nphi]
     hit = count == 16
-    mixed = (count > 0) & (count < 16)
-    if mixed.any():
+    mixed = np.flatnonzero((count > 0) & (count < 16))
+    if len(mixed):
+        # cell by cell: the exact test starts each point where its neighbour was reached
+        # (`inverse.reachable_points`); the lattice's own order jumps by the golden angle
+        mixed = mixed[np.lexsort((k[mixed], j[mixed]))]
         hit[mixed] = np.asarray(reached(dirs[mixed]), dtype=bool)
     return hit
 
