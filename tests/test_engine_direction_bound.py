@@ -109,7 +109,7 @@ def test_it_proves_most_points_a_stiff_abduction_cannot_reach():
     assert inverse.reach_margin(P, *above) < 0.0
     hanging = [-P[11], 0.1, -0.95 * (dh + df)]
     inverse.fibre_geometry(P, *hanging, geo)
-    assert DB.direction_bound(P, geo, *hanging) == (False, 0.0)
+    assert DB.direction_bound(P, geo, *hanging)[0] is False
     assert inverse.reach_margin(P, *hanging) >= 0.0
 
 

@@ -229,8 +229,9 @@ def _interval_bound(P, geo, use_r, r0, r1, raw, open_cut):
 def direction_bound(P, geo, x, y, z):
     """(True, bound) when no pose on the fibre of (x, y, z) (`inverse.fibre_geometry`'s
     `geo`) is within the abduction, flexion and rotation limits: bound (< 0, degrees) is an
-    upper bound of their slack on the whole fibre. (False, 0.0) when no proof was found (a
-    pose within them, a pole, or BOUND_EVALS samples)."""
+    upper bound of their slack on the whole fibre. (False, psi) when no proof was found:
+    psi (radians) is where a pose within the limits was sampled, for the walk to start
+    near it, or -1.0 (a pole, or BOUND_EVALS samples)."""
     # the rotation's reading needs one elbow branch and a bent elbow
     use_r = P[P_EM] >= -90.0 and abs(geo[13]) > 1e-6
     wx, wy, wz = x + P[P_DSG], y, z
@@ -240,7 +241,7 @@ def direction_bound(P, geo, x, y, z):
     for k in range(n):
         if _sample(P, geo, wx, wy, wz, 2.0 * math.pi * k / n, use_r, first[k]) \
                 >= -ROUNDING_DEG:
-            return False, 0.0
+            return False, first[k, 0]
     first[n, :] = first[0]
     first[n, 0] = 2.0 * math.pi
     # depth-first over intervals: rows 2i and 2i+1 of `stack` are an interval's two ends
@@ -264,10 +265,10 @@ def direction_bound(P, geo, x, y, z):
             best = max(best, bound)
             continue
         if depth[top] >= BOUND_DEPTH or evals >= BOUND_EVALS:
-            return False, 0.0
+            return False, -1.0
         evals += 1
         if _sample(P, geo, wx, wy, wz, 0.5 * (r0[0] + r1[0]), use_r, mid) >= -ROUNDING_DEG:
-            return False, 0.0
+            return False, mid[0]
         d = depth[top] + 1
         # the right half goes on top of the left one, which keeps r0 in place
         stack[2 * top + 2] = mid

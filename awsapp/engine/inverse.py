@@ -306,6 +306,8 @@ def reach_margin_from(P, x, y, z, start_psi, start_r):
         proved, bound = direction_bound(P, geo, x, y, z)
         if proved:
             return bound * DEG * df, -1, -1
+        if bound >= 0.0:  # a pose within the joint limits: the walk starts at its sample
+            start_psi = int(round(bound / step)) % SCAN_PSI
     return fibre_search(P, x, y, z, geo, start_psi, start_r)
 
 
