@@ -35,7 +35,9 @@ def _estimate_of_run(settings: Settings, result) -> int:
                                               "constant-girdle"])
 def test_estimate_bounds_the_measured_peak(settings):
     """numpy's allocations (tracemalloc) stay under the estimate, by at most 3x (docs/speed.md)."""
-    compute(HEALTHY, settings.with_changes(max_level=0, resolution_deg=15.0), cache=None)
+    # every kernel the run calls loaded first (numba's loading would count in the peak):
+    # the same settings at a coarse resolution refine as the run does
+    compute(HEALTHY, settings.with_changes(resolution_deg=15.0), cache=None)
     tracemalloc.start()
     try:
         result = compute(HEALTHY, settings, cache=None)

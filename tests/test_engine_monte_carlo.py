@@ -103,3 +103,20 @@ def test_points_follow_the_bound():
     assert 3 * fine.sigma <= _goal(0.01) * fine.estimate
     assert fine.tested > 1.5 * coarse.tested
     assert coarse.tested < 20_000
+
+
+@pytest.mark.parametrize("name", ["W_L1", "SC_V1"])
+def test_the_label_grid_and_the_sorted_keys_give_the_same_strata(name):
+    """Strata label the cells of a finest grid up to DENSE_CELLS and keep sorted keys
+    beyond: the same shell in the same order, the same rest, the same volume."""
+    runner, test, origin, h, dense, masks, inner_cm3 = _strata(name, 0.10)
+    keys = C.Strata([dense.inner_keys_cells(lv) for lv in range(2)], dense.surface, 1,
+                    dense.n0, dense_cells=0)
+    assert dense.label is not None and keys.label is None
+    assert np.array_equal(dense.shell, keys.shell) and len(dense.shell) > 100
+    cells = np.random.default_rng(3).integers(0, dense.size, size=(100_000, 3))
+    assert np.array_equal(dense.in_rest(cells), keys.in_rest(cells))
+    assert 0 < dense.in_rest(cells).sum() < len(cells)
+    one, other = (C.stratified_volume(runner, test, origin, h, s, masks, inner_cm3, 5,
+                                      (0.0, 1.0), 0.10) for s in (dense, keys))
+    assert one.estimate == other.estimate and one.sigma == other.sigma

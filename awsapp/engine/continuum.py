@@ -166,6 +166,14 @@ def _keys(cells: np.ndarray, size: int) -> np.ndarray:
     return (c[:, 0] * size + c[:, 1]) * size + c[:, 2]
 
 
+DENSE_CELLS = 1 << 24
+"""Finest grids up to this many cells (16 MB of labels; the default 5° ends at 46³ or
+92³) keep a label per cell, whose membership tests are look-ups; finer ones keep sorted
+keys (np.unique, np.isin), which a cohort row's strata spent 18 ms on."""
+
+_REST, _INNER, _SURFACE, _SHELL = 0, 1, 2, 3
+
+
 class Strata:
     """Which cells of the finest level belong to which stratum of the volume estimate.
 
@@ -174,11 +182,17 @@ class Strata:
     (26-neighbourhood); rest: everything else in the cube around the shoulder.
     """
 
-    def __init__(self, inner_by_level, surface, level, n0):
+    def __init__(self, inner_by_level, surface, level, n0, dense_cells: int = DENSE_CELLS):
         self.level, self.n0 = level, n0
         self.size = n0 << level
         self.inner_keys = [np.sort(_keys(c, n0 << lv)) for lv, c in enumerate(inner_by_level)]
         self.surface = surface
+        self.label = None
+        if self.size ** 3 <= dense_cells:
+            self._label_cells(inner_by_level)
+            self.shell = np.argwhere(self.label == _SHELL)  # in key order, as np.unique's
+            self.shell_keys = _keys(self.shell, self.size)
+            return
         self.surface_keys = np.sort(_keys(surface, self.size))
         off = np.stack(np.meshgrid(*(np.arange(-1, 2),) * 3, indexing="ij"), -1).reshape(-1, 3)
         around = (surface[:, None, :] + off[None]).reshape(-1, 3)
@@ -190,6 +204,37 @@ class Strata:
         self.shell = coords[keep]
         self.shell_keys = keys[keep]
 
+    def _label_cells(self, inner_by_level) -> None:
+        """The label grid: inner cubes of every level over their finest cells, the surface
+        cubes, and the shell as the surface dilated by one cell (26-neighbourhood: one
+        pass per axis) where nothing else is."""
+        size = self.size
+        label = np.zeros((size, size, size), dtype=np.uint8)
+        for lv, cells in enumerate(inner_by_level):
+            if len(cells):
+                b, s = 1 << (self.level - lv), self.n0 << lv
+                label.reshape(s, b, s, b, s, b)[cells[:, 0], :, cells[:, 1], :,
+                                                cells[:, 2], :] = _INNER
+        surface = np.zeros_like(label, dtype=bool)
+        surface[tuple(self.surface.T)] = True
+        near = surface.copy()
+        for axis in range(3):
+            grown = near.copy()
+            lead = [slice(None)] * 3
+            trail = [slice(None)] * 3
+            lead[axis], trail[axis] = slice(1, None), slice(None, -1)
+            grown[tuple(lead)] |= near[tuple(trail)]
+            grown[tuple(trail)] |= near[tuple(lead)]
+            near = grown
+        label[surface] = _SURFACE
+        label[near & (label == _REST)] = _SHELL
+        self.label = label
+
+    def inner_keys_cells(self, lv: int) -> np.ndarray:
+        """The inner cubes of level lv as cells (in key order)."""
+        size, keys = self.n0 << lv, self.inner_keys[lv]
+        return np.stack([keys // size ** 2, (keys // size) % size, keys % size], axis=1)
+
     def _in_inner(self, cells: np.ndarray) -> np.ndarray:
         inside = np.zeros(len(cells), dtype=bool)
         for lv, keys in enumerate(self.inner_keys):
@@ -198,6 +243,8 @@ class Strata:
         return inside
 
     def in_rest(self, cells: np.ndarray) -> np.ndarray:
+        if self.label is not None:
+            return self.label[tuple(cells.T)] == _REST
         k = _keys(cells, self.size)
         return ~(self._in_inner(cells) | np.isin(k, self.surface_keys)
                  | np.isin(k, self.shell_keys))
@@ -348,9 +395,7 @@ def stratified_volume(runner, test, origin, h, strata: Strata, surface_masks: np
     if inner_cm3 > 0:
         cells, sizes = [], []
         for lv, keys in enumerate(strata.inner_keys):
-            size = strata.n0 << lv
-            cells.append(np.stack([keys // size ** 2, (keys // size) % size, keys % size],
-                                  axis=1))
+            cells.append(strata.inner_keys_cells(lv))
             sizes.append(np.full(len(keys), h * 2 ** (strata.level - lv)))
         strata_list.append(_Stratum("inner", inner_cm3, _union_draw(
             rng, origin, np.concatenate(cells), np.concatenate(sizes))))

@@ -129,6 +129,12 @@ Strata's (27, 3) int64 neighbourhood and stratified_volume's points, up to 32 pe
 with their random draws and hits (about 2.2 kB). Measured peaks are 2-2.5 times lower
 (docs/speed.md, "Memory budget"): the measurement seldom needs 32 points per cube."""
 
+LABELLED_BYTES_PER_CUBE = 3_000
+"""The same where the strata label the cells of the finest grid (continuum.DENSE_CELLS, the
+label grid counted apart): refine's arrays (about 2 kB) and the Monte Carlo's points, without
+the neighbourhood arrays of sorted keys. Measured: 1.5 kB a cube at 5°, where the refinement
+is the peak; at 2° the display field is (docs/speed.md, "Memory budget")."""
+
 
 class MemoryBudgetError(ValueError):
     """The settings would need more memory than MEMORY_BUDGET_BYTES."""
@@ -255,7 +261,11 @@ def level_bytes(method: str, n0: int, level: int, surface_cells: int = 0) -> int
         grids = n0 ** 3 + (n0 + 1) ** 3 + max(3 * 8 * (n0 + 1) ** 3,
                                                 int(C.LEVEL0_CELL_BYTES * n0 ** 3))
     else:
-        grids = n0 ** 3 + SPARSE_BYTES_PER_CUBE * surface_cells
+        cells = (n0 << level) ** 3
+        if cells <= C.DENSE_CELLS:  # the strata's label grid and its three masks
+            grids = n0 ** 3 + LABELLED_BYTES_PER_CUBE * surface_cells + 4 * cells
+        else:
+            grids = n0 ** 3 + SPARSE_BYTES_PER_CUBE * surface_cells
     return grids + _field_bytes(n0, level)
 
 
