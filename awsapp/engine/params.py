@@ -1,6 +1,6 @@
 """The parameter vector P (float64) that every compiled kernel reads, and the model codes.
 
-`volume.parameter_vector` packs inputs and settings into it (left arm, cm, degrees).
+`problem.parameter_vector` packs inputs and settings into it (left arm, cm, degrees).
 The codes are module constants so that numba compiles the comparisons as constants.
 """
 
