@@ -15,13 +15,16 @@ The proof is a Lipschitz bound. The arm turns at one radian per radian of ψ abo
 the latitude F of u moves at most sin α, the longitude A at most sin α / cos F, and R, from
 the Euler rates (ω = Ȧ ey + Ḟ Ry(A) ex + Ṙ Q ez with ω = d), at most cos α + |Ȧ sin F|; the
 limits' slopes (2004 eqs. 8-9: 1/3 and 1/6 in A for flexion, 7/9 + 2F/810, 4/9 + 5F/810 in A
-and 1/9 - 2A/810, 5/9 - 5A/810 in F for rotation) add theirs. Over an interval of width Δ
+and −1/9 + 2A/810, −5/9 + 5A/810 in F for rotation) add theirs. Over an interval of width Δ
 with end values s₀, s₁, s ≤ (s₀ + s₁ + L Δ) / 2, with cos F at the interval's highest
 possible latitude. Where a reading of A or F jumps by 360° (atan2's cut, 180° − F past
 180°) the limits, which depend on them, jump too: each interval is bounded for every
 reading it can reach. Intervals whose bound is not below zero are halved, up to BOUND_DEPTH
 times; a sample within the limits, an interval that reaches a pole, or too many samples
-end the proof unfinished, and the point goes to the full search (`inverse.fibre_search`).
+end the proof unfinished, and the point goes to the full search (`inverse.fibre_search`),
+which starts at that sample. With an abduction range that ends at 180°, the slack just
+past A = −180° tends to −0 and no bound shows it negative: there a reading whose every A
+lies beyond the range counts as proved (`_beyond_abduction`, with its one exception).
 
 Nine in ten of the unreached points inside the ball of reach of a cohort row are outside
 the joint limits on their whole fibre (the rest are kept out by the body); this proof finds
