@@ -55,7 +55,7 @@ def _reachable_in_order(runner, test, origin, h, pts, span):
     cells = np.floor((pts - origin) / h).astype(np.int64)
     cells -= cells.min(axis=0) if len(cells) else 0
     size = int(cells.max()) + 1 if len(cells) else 1
-    order = np.argsort((cells[:, 0] * size + cells[:, 1]) * size + cells[:, 2], kind="stable")
+    order = np.argsort(_keys(cells, size), kind="stable")
     hit = np.empty(len(pts), dtype=np.uint8)
     hit[order] = _reachable(runner, test, np.ascontiguousarray(pts[order]), span)
     return hit
@@ -218,14 +218,12 @@ class Strata:
         surface = np.zeros_like(label, dtype=bool)
         surface[tuple(self.surface.T)] = True
         near = surface.copy()
-        for axis in range(3):
-            grown = near.copy()
+        for axis in range(3):  # numpy buffers overlapping operands: each is a one-cell shift
             lead = [slice(None)] * 3
             trail = [slice(None)] * 3
             lead[axis], trail[axis] = slice(1, None), slice(None, -1)
-            grown[tuple(lead)] |= near[tuple(trail)]
-            grown[tuple(trail)] |= near[tuple(lead)]
-            near = grown
+            near[tuple(lead)] |= near[tuple(trail)]
+            near[tuple(trail)] |= near[tuple(lead)]
         label[surface] = _SURFACE
         label[near & (label == _REST)] = _SHELL
         self.label = label

@@ -232,7 +232,9 @@ def _interval_bound(P, geo, use_r, r0, r1, raw, open_cut):
 def direction_bound(P, geo, x, y, z):
     """(True, bound) when no pose on the fibre of (x, y, z) (`inverse.fibre_geometry`'s
     `geo`) is within the abduction, flexion and rotation limits: bound (< 0, degrees) is an
-    upper bound of their slack on the whole fibre. (False, psi) when no proof was found:
+    upper bound of their slack on the whole fibre, but where readings of A past the 180° end
+    of the abduction range decided (`_beyond_abduction`: their slack tends to -0, and they
+    count as -2 ROUNDING_DEG). (False, psi) when no proof was found:
     psi (radians) is where a pose within the limits was sampled, for the walk to start
     near it, or -1.0 (a pole, or BOUND_EVALS samples)."""
     # the rotation's reading needs one elbow branch and a bent elbow
