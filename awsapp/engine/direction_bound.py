@@ -26,6 +26,15 @@ which starts at that sample. With an abduction range that ends at 180°, the sla
 past A = −180° tends to −0 and no bound shows it negative: there a reading whose every A
 lies beyond the range counts as proved (`_beyond_abduction`, with its one exception).
 
+Abduction and flexion are bounded exactly before that (`_exact_bound`, session 12): on an
+arc of the circle u_y = c_y + ρ cos(ψ − θ) gives F's range in closed form, and A's rate
+is zero where K + M cos(ψ − θA) is (the ψ² terms of the projected circle cancel), so A is
+monotone between at most two roots and its range is unwrapped from the ends and the roots.
+The flexion limits are linear in A, so over an arc the slack of A and of F is at most
+what the ranges' ends allow. Where that proves an interval, R is never read (`_read_r`);
+where it does not, the Lipschitz bound above, with F's exact largest |F|, bounds the
+rotation. So four first samples suffice where eight did.
+
 Nine in ten of the unreached points inside the ball of reach of a cohort row are outside
 the joint limits on their whole fibre (the rest are kept out by the body); this proof finds
 most of them for a few µs instead of the full search's 45-55 µs (docs/cohorts.md). Its
@@ -44,13 +53,14 @@ from awsapp.kernel_cache import njit
 from .limits import flexion_limits, rotation_limits
 from .params import DEG, MODEL_NO_GIRDLE, P_AM, P_AMAX, P_DF, P_DH, P_DSG, P_EM, P_MODEL
 
-BOUND_SAMPLES = 8
-"""Samples of the first pass around the circle (every 45°); finer passes only where the
-bound needs them. 8 first samples and 10 halvings took the least time of 6-36 and 3-12 on
-three cohort rows (docs/cohorts.md)."""
+BOUND_SAMPLES = 4
+"""Samples of the first pass around the circle (every 90°); finer passes only where the
+bound needs them. With the exact ranges 4 took the least time of 2, 3, 4, 6 and 8 on a
+cohort row's proved points (3.3 µs against 4.6 µs with 8; docs/cohorts.md)."""
 
-BOUND_DEPTH = 10
-"""How often an interval may be halved (to 45°/1024 ≈ 0.04°)."""
+BOUND_DEPTH = 11
+"""How often an interval may be halved (to 90°/2048 ≈ 0.04°): 11 proves every point that
+8 samples and 10 halvings did."""
 
 BOUND_EVALS = 300
 """Most samples one proof may take before the point goes to the full test."""
@@ -88,9 +98,9 @@ def _slacks(P, a, f, r, use_r):
     return s, min(s, _slack(r, r_lo, r_hi))
 
 
-ROW = 10
-"""A sample's numbers: psi, A1, A2, latitude (= F1; F2 = 180° − latitude), R1, R2, and the
-two readings' abduction/flexion and joint slacks."""
+ROW = 14
+"""A sample's numbers: psi, A1, A2, latitude (= F1; F2 = 180° − latitude), R1, R2, the two
+readings' abduction/flexion and joint slacks, whether R is read yet (1) and u."""
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -108,8 +118,10 @@ def _turned(angle):
 
 @njit(nogil=True, cache=True, inline="always")
 def _sample(P, geo, wx, wy, wz, psi, use_r, row):
-    """The pose at psi into row (ROW); returns its best joint slack over both readings.
-    (wx, wy, wz): the wrist relative to the shoulder."""
+    """The pose at psi into row (ROW); returns an upper bound of its joint slack over both
+    readings, exact where it is not below -ROUNDING_DEG. R is read only then (`_read_r`),
+    or when an interval's bound needs it: the joint slacks wait as the abduction/flexion
+    ones, which are at least as large. (wx, wy, wz): the wrist relative to the shoulder."""
     cosal, sinal = geo[0], geo[1]
     cp, sp = math.cos(psi), math.sin(psi)
     ux = cosal * geo[2] + sinal * (cp * geo[5] + sp * geo[8])
@@ -119,19 +131,31 @@ def _sample(P, geo, wx, wy, wz, psi, use_r, row):
     row[1] = math.atan2(-ux, -uz) / DEG
     row[2] = _turned(row[1])
     row[3] = math.asin(min(1.0, max(-1.0, uy))) / DEG
-    if use_r:  # the humeral frame as `inverse.pose_margin` builds it
-        dh, df, sin_e, cos_e = P[P_DH], P[P_DF], geo[11], geo[13]
-        yx = ((wx - dh * ux) / df + sin_e * ux) / cos_e  # Q ey = (w + sin E u) / cos E
-        yy = ((wy - dh * uy) / df + sin_e * uy) / cos_e
-        yz = ((wz - dh * uz) / df + sin_e * uz) / cos_e
-        xy = yx * uz - yz * ux  # (Q ey × Q ez)_y with Q ez = -u
-        row[4] = math.atan2(xy, yy) / DEG
-        row[5] = _turned(row[4])
-    else:
-        row[4] = row[5] = 0.0
-    row[6], row[7] = _slacks(P, row[1], row[3], row[4], use_r)
-    row[8], row[9] = _slacks(P, row[2], _f2(row[3]), row[5], use_r)
+    row[11], row[12], row[13] = ux, uy, uz
+    row[4] = row[5] = 0.0
+    row[6], row[7] = _slacks(P, row[1], row[3], 0.0, False)
+    row[8], row[9] = _slacks(P, row[2], _f2(row[3]), 0.0, False)
+    row[10] = 0.0 if use_r else 1.0
+    if use_r and max(row[7], row[9]) >= -ROUNDING_DEG:
+        _read_r(P, geo, wx, wy, wz, row)
     return max(row[7], row[9])
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _read_r(P, geo, wx, wy, wz, row):
+    """R of the sample in row and both readings' joint slacks (the humeral frame as
+    `inverse.pose_margin` builds it)."""
+    ux, uy, uz = row[11], row[12], row[13]
+    dh, df, sin_e, cos_e = P[P_DH], P[P_DF], geo[11], geo[13]
+    yx = ((wx - dh * ux) / df + sin_e * ux) / cos_e  # Q ey = (w + sin E u) / cos E
+    yy = ((wy - dh * uy) / df + sin_e * uy) / cos_e
+    yz = ((wz - dh * uz) / df + sin_e * uz) / cos_e
+    xy = yx * uz - yz * ux  # (Q ey × Q ez)_y with Q ez = -u
+    row[4] = math.atan2(xy, yy) / DEG
+    row[5] = _turned(row[4])
+    row[6], row[7] = _slacks(P, row[1], row[3], row[4], True)
+    row[8], row[9] = _slacks(P, row[2], _f2(row[3]), row[5], True)
+    row[10] = 1.0
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -207,12 +231,169 @@ def _beyond_abduction(P, mid, half, open_cut):
     return below or above
 
 
+CIRCLE = 10
+"""A fibre's numbers for the exact ranges (`_circle`): the latitude's extremes and where
+they are, the roots of A's rate and the sine of the pole guard."""
+
+
 @njit(nogil=True, cache=True, inline="always")
-def _interval_bound(P, geo, use_r, r0, r1, raw, open_cut):
-    """Upper bound (degrees) of the joint slack over the interval between samples r0, r1."""
+def _circle(geo, out):
+    """The humerus direction u(ψ) = c + a cos ψ + b sin ψ (c = cos α d, a = sin α p,
+    b = sin α q) into out: u_y = c_y + ρ cos(ψ − θ) has its largest and smallest latitude
+    at θ and θ + π (0-3), and A = atan2(−u_x, −u_z) turns where
+    u_x u_z' − u_z u_x' = K + M cos(ψ − θA) is zero (a circle's projection: the ψ² terms
+    cancel), at θA ∓ acos(−K/M) (4, 5; out[6] = 1 where there are such roots, and A falls
+    between them), with the readings of A there (7, 8); without roots A turns one way all
+    round, falling where out[9] = 1."""
+    cosal, sinal = geo[0], geo[1]
+    cx, cy, cz = cosal * geo[2], cosal * geo[3], cosal * geo[4]
+    ax, ay, az = sinal * geo[5], sinal * geo[6], sinal * geo[7]
+    bx, by, bz = sinal * geo[8], sinal * geo[9], sinal * geo[10]
+    rho = math.sqrt(ay * ay + by * by)
+    theta = math.atan2(by, ay)
+    out[0] = math.asin(min(1.0, cy + rho)) / DEG
+    out[1] = _turn(theta)
+    out[2] = math.asin(max(-1.0, cy - rho)) / DEG
+    out[3] = _turn(theta + math.pi)
+    k = ax * bz - az * bx
+    mc, ms = cx * bz - cz * bx, cz * ax - cx * az
+    m = math.sqrt(mc * mc + ms * ms)
+    out[6] = 0.0
+    out[9] = 1.0 if k > 0.0 else 0.0  # without roots A falls all round where K > 0
+    if m > abs(k):
+        half = math.acos(-k / m)
+        theta_a = math.atan2(ms, mc)
+        for j in range(2):
+            psi = theta_a - half if j == 0 else theta_a + half
+            out[4 + j] = _turn(psi)
+            cp, sp = math.cos(psi), math.sin(psi)
+            out[7 + j] = math.atan2(-(cx + ax * cp + bx * sp), -(cz + az * cp + bz * sp)) / DEG
+        out[6] = 1.0
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _turn(psi):
+    """psi (radians, within two turns of zero) in [0, 2π)."""
+    two_pi = 2.0 * math.pi
+    psi = psi + two_pi if psi < 0.0 else psi
+    return psi - two_pi if psi >= two_pi else psi
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _after(psi, lo):
+    """How far psi in [0, 2π) lies after lo in [0, 2π], in [0, 2π)."""
+    t = psi - lo
+    return t + 2.0 * math.pi if t < 0.0 else t
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _range_slack(lo, hi, s_lo, s_hi, m_lo, m_hi):
+    """Largest `_slack` of a value in [lo, hi] against ranges whose middle lies in
+    [m_lo, m_hi] and whose half-width is at most (s_hi - s_lo) / 2 (read modulo 360°)."""
+    d_lo, d_hi = lo - m_hi, hi - m_lo
+    k = math.floor(d_hi / 360.0)
+    gap = 0.0 if 360.0 * k >= d_lo else min(d_lo - 360.0 * k, 360.0 * (k + 1) - d_hi)
+    return 0.5 * (s_hi - s_lo) - gap
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _piece_slack(P, a_lo, a_hi, f_lo, f_hi):
+    """Upper bound of the abduction/flexion slack over A in [a_lo, a_hi] (as the kernels
+    read A, within [-180°, 180°]) and any F in [f_lo, f_hi]: the flexion limits are linear in
+    A (eq. 8), so their middle and width are extreme at the ends."""
+    sa = _range_slack(a_lo, a_hi, P[P_AM], P[P_AMAX], 0.5 * (P[P_AM] + P[P_AMAX]),
+                      0.5 * (P[P_AM] + P[P_AMAX]))
+    lo1, hi1 = flexion_limits(P, a_lo)
+    lo2, hi2 = flexion_limits(P, a_hi)
+    m1, m2 = 0.5 * (lo1 + hi1), 0.5 * (lo2 + hi2)
+    wide = max(hi1 - lo1, hi2 - lo2)
+    sf = _range_slack(f_lo, f_hi, 0.0, wide, min(m1, m2), max(m1, m2))
+    return min(sa, sf)
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _lifted_slack(P, a_lo, a_hi, f_lo, f_hi):
+    """`_piece_slack` over a lifted range of A, cut into the turns the kernels read."""
+    if a_hi - a_lo >= 360.0:  # every reading
+        return _piece_slack(P, -180.0, 180.0, f_lo, f_hi)
+    m = math.floor((a_lo + 180.0) / 360.0)
+    best = -1e300
+    while -180.0 + 360.0 * m <= a_hi:
+        lo = max(a_lo - 360.0 * m, -180.0)
+        hi = min(a_hi - 360.0 * m, 180.0)
+        if lo <= hi:
+            best = max(best, _piece_slack(P, lo, hi, f_lo, f_hi))
+        m += 1
+    return best
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _exact_bound(P, circ, r0, r1):
+    """Upper bounds (degrees) of the abduction/flexion slack of both Euler readings over
+    the interval between samples r0, r1, from the exact ranges of F and A there: F from
+    u_y's extremes, A unwrapped from r0 through the roots of its rate to r1 (monotone
+    between them, in the direction the roots' side says), 1e300 near a pole; and the
+    largest |F| there."""
+    psi0, width = r0[0], r1[0] - r0[0]
+    f_lo, f_hi = min(r0[3], r1[3]), max(r0[3], r1[3])
+    if _after(circ[1], psi0) <= width:
+        f_hi = circ[0]
+    if _after(circ[3], psi0) <= width:
+        f_lo = circ[2]
+    top = max(abs(f_lo), abs(f_hi))
+    if top >= POLE_DEG:
+        return 1e300, 1e300, top
+    # the roots of A's rate within the interval, in order: A is monotone between them
+    t1 = t2 = width
+    if circ[6] != 0.0:
+        t1 = _after(circ[4], psi0)
+        t2 = _after(circ[5], psi0)
+        t1 = t1 if t1 < width else width
+        t2 = t2 if t2 < width else width
+    a1, a2 = circ[7], circ[8]
+    if t2 < t1:
+        t1, t2, a1, a2 = t2, t1, a2, a1
+    a = a_lo = a_hi = r0[1]
+    at = 0.0
+    for j in range(3):
+        end, read = (t1, a1) if j == 0 else ((t2, a2) if j == 1 else (width, r1[1]))
+        if end == width and j < 2:
+            continue
+        delta = read - a
+        delta -= 360.0 * math.floor(delta / 360.0 + 0.5)
+        if circ[6] != 0.0:
+            # A falls between the roots (where its rate's K + M cos(.) is positive)
+            falling = _after(_turn(psi0 + 0.5 * (at + end)), circ[4]) \
+                < _after(circ[5], circ[4])
+        else:
+            falling = circ[9] != 0.0
+        # the reading is monotone here: a wrapped change of the wrong sign went round
+        if falling and delta > 0.0:
+            delta -= 360.0
+        elif not falling and delta < 0.0:
+            delta += 360.0
+        a += delta
+        a_lo, a_hi = min(a_lo, a), max(a_hi, a)
+        at = end
+    first = _lifted_slack(P, a_lo, a_hi, f_lo, f_hi)
+    second = _lifted_slack(P, a_lo + 180.0, a_hi + 180.0, 180.0 - f_hi, 180.0 - f_lo)
+    return first, second, top
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _interval_bound(P, geo, circ, wx, wy, wz, use_r, r0, r1, raw, open_cut):
+    """Upper bound (degrees) of the joint slack over the interval between samples r0, r1:
+    the exact ranges' bound of abduction and flexion where it proves the interval, else
+    with the Lipschitz bound of each reading (which covers the rotation)."""
+    exact1, exact2, top = _exact_bound(P, circ, r0, r1)
+    if max(exact1, exact2) < -ROUNDING_DEG:
+        return max(exact1, exact2)
+    if r0[10] == 0.0:
+        _read_r(P, geo, wx, wy, wz, r0)
+    if r1[10] == 0.0:
+        _read_r(P, geo, wx, wy, wz, r1)
     width = r1[0] - r0[0]
     lf = geo[1] / DEG  # F's speed: the humerus direction moves sin(alpha) per radian
-    top = max(abs(r0[3]), abs(r1[3])) + 0.5 * lf * width
     if top >= POLE_DEG:
         return 1e300
     la = lf / math.cos(top * DEG)
@@ -221,11 +402,12 @@ def _interval_bound(P, geo, use_r, r0, r1, raw, open_cut):
     # R's speed: -cos(alpha) + A' sin F (the arm turns about the shoulder-wrist axis)
     lr = abs(geo[0]) / DEG + la * math.sin(top * DEG)
     raw[0], raw[1], raw[2], raw[3] = r0[6], r0[7], r1[6], r1[7]
-    first = _reading_bound(P, use_r, r0[1], r0[3], r0[4], r1[1], r1[3], r1[4], raw,
-                           lf, la, lr, width, open_cut)
+    first = min(exact1, _reading_bound(P, use_r, r0[1], r0[3], r0[4], r1[1], r1[3], r1[4],
+                                       raw, lf, la, lr, width, open_cut))
     raw[0], raw[1], raw[2], raw[3] = r0[8], r0[9], r1[8], r1[9]
-    return max(first, _reading_bound(P, use_r, r0[2], _f2(r0[3]), r0[5], r1[2],
-                                     _f2(r1[3]), r1[5], raw, lf, la, lr, width, open_cut))
+    return max(first, min(exact2, _reading_bound(P, use_r, r0[2], _f2(r0[3]), r0[5], r1[2],
+                                                 _f2(r1[3]), r1[5], raw, lf, la, lr, width,
+                                                 open_cut)))
 
 
 @njit(nogil=True, cache=True)
@@ -262,10 +444,12 @@ def direction_bound(P, geo, x, y, z):
     best = -1e300
     mid = np.empty(ROW)
     raw = np.empty(4)
+    circ = np.empty(CIRCLE)
+    _circle(geo, circ)
     while top > 0:
         top -= 1
         r0, r1 = stack[2 * top], stack[2 * top + 1]
-        bound = _interval_bound(P, geo, use_r, r0, r1, raw, open_cut)
+        bound = _interval_bound(P, geo, circ, wx, wy, wz, use_r, r0, r1, raw, open_cut)
         if bound < -ROUNDING_DEG:
             best = max(best, bound)
             continue

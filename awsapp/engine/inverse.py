@@ -279,9 +279,9 @@ def reach_margin_from(P, x, y, z, start_psi, start_r):
     direction on the elbow circle within the abduction and flexion limits
     (`direction_bound`).
 
-    The scans visit their samples from start_psi and start_r on, round to the
-    beginning: the same samples in another order, so the answer is the same (but for a tie
-    of two samples' margins, which chooses where golden-section search starts), and a
+    The scans visit their samples outwards from start_psi and start_r, both ways: the same
+    samples in another order, so the answer is the same (but for a tie of two samples'
+    margins, which chooses where golden-section search starts), and a
     caller that starts where the last point of a neighbourhood was reached finds a
     reachable pose at once (`reachable_points`).
     """
@@ -330,7 +330,9 @@ def fibre_search(P, x, y, z, geo, start_psi=0, start_r=0):
             step = (P[P_RSCAN_HI] - lo) / count
         start = start_psi if kind == 0 else start_r
         for k in range(count + 1):
-            i = (start + k) % (count + 1)
+            # outwards from the start, both ways: a neighbour's window may lie either side
+            off = (k + 1) // 2 if k % 2 else -(k // 2)
+            i = (start + off) % (count + 1)
             t = lo + i * step
             j = 2 * kind  # keep the best two samples of each parameter
             g = _g(P, x, y, z, geo, kind, t, values[j + 1])
@@ -345,7 +347,9 @@ def fibre_search(P, x, y, z, geo, start_psi=0, start_r=0):
             steps[j], steps[j + 1] = step, step
     best = values.max()
     invphi = 0.6180339887498949
-    for k in range(4):
+    # the best candidate first: a narrow window is most often found there (the same four
+    # searches run in any order unless one reaches)
+    for k in np.argsort(-values):
         if values[k] < -1e17:
             continue
         kind = kinds[k]
