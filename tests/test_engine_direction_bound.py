@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from awsapp.engine import direction_bound as DB
+from awsapp.engine import girdle_reach as GR
 from awsapp.engine import inverse
 from awsapp.engine.params import MODEL_NO_GIRDLE, P_AM, P_AMAX, P_FM, P_FMAX, P_MODEL, P_RM, P_RMAX
 from awsapp.engine.settings import Settings
@@ -122,7 +123,8 @@ def test_the_proof_is_used_only_in_the_order_that_allows_it():
     geo = np.empty(16)
     searched = 0
     for x, y, z in _points(P, 300, seed=5):
-        if inverse.fibre_geometry(P, x, y, z, geo)[0] or not P[9] <= geo[12] <= P[10]:
+        if inverse.fibre_geometry(P, x, y, z, geo)[0] or not P[9] <= geo[12] <= P[10] \
+                or inverse.inside_body(P, x, y, z) < 0.0:
             continue
         searched += 1
         assert inverse.reach_margin(P, x, y, z) == inverse.fibre_search(P, x, y, z, geo)[0]
@@ -172,3 +174,52 @@ def test_the_cut_of_a_full_abduction_keeps_the_answers_of_the_sagittal_plane(tmp
     new = np.array([inverse.reach_margin(P, *p) >= 0.0 for p in pts])
     assert np.flatnonzero(old != new).tolist() == []
     assert 0 < old.sum() < len(old)
+
+
+def _inside_points(P, n, seed):
+    """Points of the arm's ball inside the trunk, neck or head, by an independent numpy
+    test of the body's shapes (params.py's layout: trunk semi-axes 15, 16, centre y 17,
+    top 18, bottom 19; neck radius 20, top 21; head radius 22, centre z 23, centre y 24)."""
+    pts = _points(P, 40 * n, seed)
+    x, y, z = pts.T
+    trunk = ((x / P[15]) ** 2 + ((y - P[17]) / P[16]) ** 2 < 1) & (P[19] < z) & (z < P[18])
+    neck = (x ** 2 + (y - P[24]) ** 2 < P[20] ** 2) & (P[18] < z) & (z < P[21])
+    head = x ** 2 + (y - P[24]) ** 2 + (z - P[23]) ** 2 < P[22] ** 2
+    assert trunk.any() and neck.any() and head.any()
+    return pts[trunk | neck | head][:n]
+
+
+@pytest.mark.parametrize("order", ["RA*RF*RR", "RR*RA*RF"])
+def test_a_wrist_inside_the_body_is_unreachable_for_the_full_search_too(order):
+    """`inverse.inside_body` answers before the proof and the walk: each of its points is
+    one the full search (walk and golden sections) leaves unreached."""
+    rom, height, model = CASES["healthy"]
+    P = parameter_vector(arm(rom, height=height), Settings(model=model, rotation_order=order))
+    geo = np.empty(16)
+    inside = _inside_points(P, 400, seed=11)
+    assert len(inside) == 400
+    for x, y, z in inside:
+        assert inverse.inside_body(P, x, y, z) < 0.0
+        if not inverse.fibre_geometry(P, x, y, z, geo)[0]:
+            assert inverse.fibre_search(P, x, y, z, geo)[0] < 0.0
+    outside = _points(P, 2000, seed=12)
+    outside = outside[[inverse.inside_body(P, *p) == 0.0 for p in outside]]
+    assert len(outside) > 1500  # most of the ball is outside the body
+
+
+def test_a_wrist_inside_the_body_is_unreachable_for_the_girdles_walk_too():
+    """The shoulder complex answers the same way before its bands are walked: every band's
+    walk of each inside point stays below zero (girdle_reach's own search, without it)."""
+    rom, height, _ = CASES["healthy"]
+    settings = Settings(model="shoulder-complex")
+    P = parameter_vector(arm(rom, height=height), settings)
+    G = GR.girdle_table([(0.5, 0.5)], 30.0)
+    bands = np.empty((GR.MAX_BANDS, 2))
+    walked = 0
+    for x, y, z in _inside_points(P, 150, seed=13):
+        assert GR.girdle_margin(P, G, x, y, z) < 0.0
+        for sign in (1.0, -1.0):
+            for b in range(GR._bands(P, x, y, z, 0.5, 0.5, sign, bands)):
+                walked += 1
+                assert GR._band_margin(P, x, y, z, 0.5, 0.5, sign, *bands[b]) < 0.0
+    assert walked > 50

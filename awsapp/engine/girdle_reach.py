@@ -40,7 +40,7 @@ import numpy as np
 
 from awsapp.kernel_cache import njit
 
-from .inverse import pose_margin
+from .inverse import inside_body, pose_margin
 from .limits import girdle_shoulder
 from .params import DEG, P_DF, P_DH, P_DSG
 
@@ -251,6 +251,9 @@ def girdle_margin(P, G, x, y, z):
         return dh + df - (r - shift)
     if r + shift <= dh - df:
         return r + shift - (dh - df)
+    inside = inside_body(P, x, y, z)  # every forearm would end in the body
+    if inside < 0.0:
+        return inside
     bands = np.empty((MAX_BANDS, 2))
     best = -1e18
     for j in range(int(G[G_COUNT])):

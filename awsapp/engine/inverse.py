@@ -41,6 +41,7 @@ from .params import (
 SCAN_STEP_DEG = 5.0
 SCAN_PSI = 36
 GOLDEN_STEPS = 18
+BODY_ROUNDING_CM = 1e-6
 ELBOW_ROUNDING_DEG = 1e-3
 """How far the elbow angle of a pose on the fibre can differ from the point's own by
 rounding (the psi walk derives it from the pose: at most a few 1e-6 degrees, where asin is
@@ -264,8 +265,30 @@ def reach_margin(P, x, y, z):
     return reach_margin_from(P, x, y, z, 0, 0)[0]
 
 
+@njit(nogil=True, cache=True, inline="always")
+def inside_body(P, x, y, z):
+    """How deep (cm, < 0) the wrist point lies inside the trunk, neck or head, or 0.0
+    outside them or without the body test. Inside, every pose's forearm ends in the body:
+    each clearance is a minimum over its segment, so it is at most the point's own, and
+    every pose's margin is below zero (a third of a cohort row's unreached points that the
+    proof leaves, docs/cohorts.md). BODY_ROUNDING_CM keeps the surface to the full test."""
+    if P[P_BODY] == 0.0:
+        return 0.0
+    c = body_clearance(P, x, y, z, x, y, z)
+    return c if c < -BODY_ROUNDING_CM else 0.0
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _r_scan(P):
+    """The rotation scan's first sample, step and count (its samples: lo + i step, i in
+    0..count)."""
+    lo = P[P_RSCAN_LO]
+    count = max(2, int(math.ceil((P[P_RSCAN_HI] - lo) / SCAN_STEP_DEG)))
+    return lo, (P[P_RSCAN_HI] - lo) / count, count
+
+
 @njit(nogil=True, cache=True)
-def reach_margin_from(P, x, y, z, start_psi, start_r):
+def reach_margin_from(P, x, y, z, start_psi, start_r, r_first=False):
     """(margin, psi sample, R sample): the largest margin (cm) over all poses putting the
     wrist at (x, y, z), >= 0 reachable, and which samples of the two scans found a
     reachable pose (-1: none).
@@ -277,7 +300,9 @@ def reach_margin_from(P, x, y, z, start_psi, start_r):
     refined by golden-section search. Before that, two proofs of "unreachable" that the
     point alone allows: an elbow angle beyond its limits, and (order RA RF RR) no humerus
     direction on the elbow circle within the abduction and flexion limits
-    (`direction_bound`).
+    (`direction_bound`), and a wrist inside the body (`inside_body`). With r_first (the
+    last point was reached in the scan of R) the R sample start_r is tried before the body
+    and the proof.
 
     The scans visit their samples outwards from start_psi and start_r, both ways: the same
     samples in another order, so the answer is the same (but for a tie of two samples'
@@ -297,6 +322,14 @@ def reach_margin_from(P, x, y, z, start_psi, start_r):
         se = max(se, min(e2 - P[P_EM], P[P_EMAX] - e2))
     if se < -ELBOW_ROUNDING_DEG:
         return se * DEG * df, -1, -1
+    if r_first:  # one of the R scan's own samples
+        lo, step_r, _ = _r_scan(P)
+        g = _g(P, x, y, z, geo, 1, lo + start_r * step_r)
+        if g >= 0.0:
+            return g, -1, start_r
+    inside = inside_body(P, x, y, z)
+    if inside < 0.0:
+        return inside, -1, -1
     if P[P_ORDER] == ORDER_RA_RF_RR:  # A and F follow the humerus direction alone
         # a neighbour's reachable pose first: it is one of the scan's own samples
         step = 2.0 * math.pi / SCAN_PSI  # as fibre_search computes its samples
@@ -325,9 +358,7 @@ def fibre_search(P, x, y, z, geo, start_psi=0, start_r=0):
             lo, count = 0.0, SCAN_PSI
             step = 2.0 * math.pi / count
         else:
-            lo = P[P_RSCAN_LO]
-            count = max(2, int(math.ceil((P[P_RSCAN_HI] - lo) / SCAN_STEP_DEG)))
-            step = (P[P_RSCAN_HI] - lo) / count
+            lo, step, count = _r_scan(P)
         start = start_psi if kind == 0 else start_r
         for k in range(count + 1):
             # outwards from the start, both ways: a neighbour's window may lie either side
@@ -381,11 +412,14 @@ def reachable_points(P, pts, out):
     callers hand over neighbours together (lattice rows, cubes' corners), whose reachable
     poses lie near each other on their fibres."""
     start_psi = start_r = 0
+    r_first = False
     for i in range(pts.shape[0]):
         g, hit_psi, hit_r = reach_margin_from(P, pts[i, 0], pts[i, 1], pts[i, 2], start_psi,
-                                              start_r)
+                                              start_r, r_first)
         out[i] = 1 if g >= 0.0 else 0
         if hit_psi >= 0:
             start_psi = hit_psi
         if hit_r >= 0:
             start_r = hit_r
+        if g >= 0.0:  # where the next point looks first (a golden-section hit: no change)
+            r_first = hit_r >= 0 or (r_first and hit_psi < 0)
