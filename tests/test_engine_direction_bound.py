@@ -215,11 +215,12 @@ def test_a_wrist_inside_the_body_is_unreachable_for_the_girdles_walk_too():
     P = parameter_vector(arm(rom, height=height), settings)
     G = GR.girdle_table([(0.5, 0.5)], 30.0)
     bands = np.empty((GR.MAX_BANDS, 2))
+    table = GR.shoulder_table(P, G)
     walked = 0
     for x, y, z in _inside_points(P, 150, seed=13):
         assert GR.girdle_margin(P, G, x, y, z) < 0.0
-        for sign in (1.0, -1.0):
-            for b in range(GR._bands(P, x, y, z, 0.5, 0.5, sign, bands)):
+        for h, sign in enumerate((1.0, -1.0)):
+            for b in range(GR._bands(P, x, y, z, 0.5, 0.5, sign, bands, table[0, h])):
                 walked += 1
                 assert GR._band_margin(P, x, y, z, 0.5, 0.5, sign, *bands[b]) < 0.0
     assert walked > 50

@@ -68,8 +68,14 @@ def _circles(P, x, y, z, ude, urp, sign, phi):
 
     Returns (D, S, β0, cos(β - β0)): D >= 0 when they meet, at azimuths β0 ± acos(.).
     """
-    dh, df = P[P_DH], P[P_DF]
     sx, sy, sz = girdle_shoulder(P, sign * phi, ude, urp)
+    return _circles_from(P, x, y, z, sx, sy, sz, math.sin(phi * DEG), math.cos(phi * DEG))
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _circles_from(P, x, y, z, sx, sy, sz, sp, cp):
+    """`_circles` with the shoulder S and sin φ, cos φ given (`shoulder_table`)."""
+    dh, df = P[P_DH], P[P_DF]
     cx, cy, cz = x - sx, y - sy, z - sz
     rho = math.sqrt(cx * cx + cy * cy + cz * cz)
     if rho < 1e-9:
@@ -77,7 +83,6 @@ def _circles(P, x, y, z, ude, urp, sign, phi):
     cos_al = (dh * dh + rho * rho - df * df) / (2.0 * dh * rho)
     nx, ny, nz = cx / rho, cy / rho, cz / rho
     m = math.sqrt(nx * nx + ny * ny)
-    sp, cp = math.sin(phi * DEG), math.cos(phi * DEG)
     k = cos_al + cp * nz  # u.n = cos α with u_z = -cos φ: m sin φ cos(β - β0) = k
     ms = m * sp
     cosb = k / ms if ms > 1e-12 else (1.0 if k >= 0.0 else -1.0)
@@ -144,8 +149,28 @@ def _golden_max_d(P, x, y, z, ude, urp, sign, lo, hi):
 
 
 @njit(nogil=True, cache=True)
-def _bands(P, x, y, z, ude, urp, sign, out):
+def shoulder_table(P, G):
+    """The shoulder and sin φ, cos φ at `_bands`' samples of φ, per girdle pair and sign
+    hypothesis ((pairs, 2, PHI_STEPS + 1, 5)): they do not depend on the point, so
+    `reachable_points` computes them once for all its points (the same numbers)."""
+    step = 180.0 / PHI_STEPS
+    table = np.empty((int(G[G_COUNT]), 2, PHI_STEPS + 1, 5))
+    for j in range(table.shape[0]):
+        for h in range(2):
+            sign = 1.0 if h == 0 else -1.0
+            for i in range(PHI_STEPS + 1):
+                phi = i * step
+                sx, sy, sz = girdle_shoulder(P, sign * phi, G[G_PAIRS + 2 * j],
+                                             G[G_PAIRS + 2 * j + 1])
+                table[j, h, i, 0], table[j, h, i, 1], table[j, h, i, 2] = sx, sy, sz
+                table[j, h, i, 3], table[j, h, i, 4] = math.sin(phi * DEG), math.cos(phi * DEG)
+    return table
+
+
+@njit(nogil=True, cache=True)
+def _bands(P, x, y, z, ude, urp, sign, out, samples):
     """The φ intervals (degrees) where solutions exist, written to out; returns their count.
+    samples: this pair's and sign's rows of `shoulder_table`.
 
     D(0°) and D(180°) are <= 0, so every band is bracketed by sign changes of the 5° samples;
     a band thinner than a sample step shows as a sampled local maximum of D just below zero
@@ -154,7 +179,8 @@ def _bands(P, x, y, z, ude, urp, sign, out):
     step = 180.0 / PHI_STEPS
     ds = np.empty(PHI_STEPS + 1)
     for i in range(PHI_STEPS + 1):
-        ds[i] = _circles(P, x, y, z, ude, urp, sign, i * step)[0]
+        ds[i] = _circles_from(P, x, y, z, samples[i, 0], samples[i, 1], samples[i, 2],
+                              samples[i, 3], samples[i, 4])[0]
     count = 0
     start = -1.0
     for i in range(PHI_STEPS):
@@ -243,6 +269,12 @@ def _band_margin(P, x, y, z, ude, urp, sign, pa, pb):
 @njit(nogil=True, cache=True)
 def girdle_margin(P, G, x, y, z):
     """Largest margin (cm) over all poses putting the wrist at (x, y, z); >= 0: reachable."""
+    return girdle_margin_with(P, G, shoulder_table(P, G), x, y, z)
+
+
+@njit(nogil=True, cache=True)
+def girdle_margin_with(P, G, table, x, y, z):
+    """`girdle_margin` with the shoulder table made once (`shoulder_table`)."""
     dh, df = P[P_DH], P[P_DF]
     dx, dy, dz = x + P[P_DSG], y, z
     r = math.sqrt(dx * dx + dy * dy + dz * dz)
@@ -260,7 +292,7 @@ def girdle_margin(P, G, x, y, z):
         ude, urp = G[G_PAIRS + 2 * j], G[G_PAIRS + 2 * j + 1]
         first = 1.0 if y >= 0.0 else -1.0  # a point in front: most likely through flexion
         for sign in (first, -first):
-            n = _bands(P, x, y, z, ude, urp, sign, bands)
+            n = _bands(P, x, y, z, ude, urp, sign, bands, table[j, 0 if sign > 0.0 else 1])
             if n == 0:  # no pose puts the elbow a forearm from W: count it a forearm short
                 best = max(best, -df)
             for b in range(n):
@@ -274,5 +306,7 @@ def girdle_margin(P, G, x, y, z):
 @njit(nogil=True, cache=True)
 def reachable_points(P, G, pts, out):
     """out[i] = 1 where pts[i] (cm, left arm) is reachable, else 0."""
+    table = shoulder_table(P, G)
     for i in range(pts.shape[0]):
-        out[i] = 1 if girdle_margin(P, G, pts[i, 0], pts[i, 1], pts[i, 2]) >= 0.0 else 0
+        out[i] = 1 if girdle_margin_with(P, G, table, pts[i, 0], pts[i, 1], pts[i, 2]) >= 0.0 \
+            else 0
