@@ -302,7 +302,11 @@ def reach_margin_from(P, x, y, z, start_psi, start_r, r_first=False):
     direction on the elbow circle within the abduction and flexion limits
     (`direction_bound`), and a wrist inside the body (`inside_body`). With r_first (the
     last point was reached in the scan of R) the R sample start_r is tried before the body
-    and the proof.
+    and the proof. Where the proof meets a pose within the joint limits, that pose is
+    tried next: clear of the body, it reaches (a reaching pose is an answer wherever it
+    lies on the fibre; the scans' samples might have missed a narrow window, so this can
+    only add reached points, and on the 778 000 points of the session-12 check, cohort
+    rows and rows with abduction 180°, no answer changed).
 
     The scans visit their samples outwards from start_psi and start_r, both ways: the same
     samples in another order, so the answer is the same (but for a tie of two samples'
@@ -341,6 +345,9 @@ def reach_margin_from(P, x, y, z, start_psi, start_r, r_first=False):
             return bound * DEG * df, -1, -1
         if bound >= 0.0:  # a pose within the joint limits: the walk starts at its sample
             start_psi = int(round(bound / step)) % SCAN_PSI
+            g = _g(P, x, y, z, geo, 0, bound)
+            if g >= 0.0:
+                return g, start_psi, -1
     return fibre_search(P, x, y, z, geo, start_psi, start_r)
 
 
