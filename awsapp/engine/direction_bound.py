@@ -26,14 +26,16 @@ which starts at that sample. With an abduction range that ends at 180°, the sla
 past A = −180° tends to −0 and no bound shows it negative: there a reading whose every A
 lies beyond the range counts as proved (`_beyond_abduction`, with its one exception).
 
-Abduction and flexion are bounded exactly before that (`_exact_bound`, session 12): on an
-arc of the circle u_y = c_y + ρ cos(ψ − θ) gives F's range in closed form, and A's rate
-is zero where K + M cos(ψ − θA) is (the ψ² terms of the projected circle cancel), so A is
-monotone between at most two roots and its range is unwrapped from the ends and the roots.
-The flexion limits are linear in A, so over an arc the slack of A and of F is at most
-what the ranges' ends allow. Where that proves an interval, R is never read (`_read_r`);
-where it does not, the Lipschitz bound above, with F's exact largest |F|, bounds the
-rotation. So four first samples suffice where eight did.
+The Euler angles are bounded exactly before that (`_exact_bound`, session 12): on an arc
+of the circle u_y = c_y + ρ cos(ψ − θ) gives F's range in closed form, and A and R are
+both angles atan2(N, D) of two sums n0 + n1 cos ψ + n2 sin ψ (A of −u_x and −u_z; R of the
+humeral frame's (Q ex)_y = (w_x u_z − w_z u_x) / (dF cos E) and (Q ey)_y, in which u's
+products cancel), whose rate has the sign of K + M cos(ψ − θ) (the squares cancel too):
+each is monotone between at most two roots, and its range over an arc is unwrapped from
+the ends and the roots. The limits are linear (flexion, in A) and bilinear (rotation, in A
+and F), so over an arc each slack is at most what the ranges' corners allow. Where that
+does not prove an interval, the Lipschitz bound above (with the exact largest |F|) still
+may, with the ends' values. Four first samples suffice where eight did.
 
 Nine in ten of the unreached points inside the ball of reach of a cohort row are outside
 the joint limits on their whole fibre (the rest are kept out by the body); this proof finds
@@ -98,9 +100,9 @@ def _slacks(P, a, f, r, use_r):
     return s, min(s, _slack(r, r_lo, r_hi))
 
 
-ROW = 14
-"""A sample's numbers: psi, A1, A2, latitude (= F1; F2 = 180° − latitude), R1, R2, the two
-readings' abduction/flexion and joint slacks, whether R is read yet (1) and u."""
+ROW = 10
+"""A sample's numbers: psi, A1, A2, latitude (= F1; F2 = 180° − latitude), R1, R2, and the
+two readings' abduction/flexion and joint slacks."""
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -118,10 +120,8 @@ def _turned(angle):
 
 @njit(nogil=True, cache=True, inline="always")
 def _sample(P, geo, wx, wy, wz, psi, use_r, row):
-    """The pose at psi into row (ROW); returns an upper bound of its joint slack over both
-    readings, exact where it is not below -ROUNDING_DEG. R is read only then (`_read_r`),
-    or when an interval's bound needs it: the joint slacks wait as the abduction/flexion
-    ones, which are at least as large. (wx, wy, wz): the wrist relative to the shoulder."""
+    """The pose at psi into row (ROW); returns its best joint slack over both readings.
+    (wx, wy, wz): the wrist relative to the shoulder."""
     cosal, sinal = geo[0], geo[1]
     cp, sp = math.cos(psi), math.sin(psi)
     ux = cosal * geo[2] + sinal * (cp * geo[5] + sp * geo[8])
@@ -131,31 +131,19 @@ def _sample(P, geo, wx, wy, wz, psi, use_r, row):
     row[1] = math.atan2(-ux, -uz) / DEG
     row[2] = _turned(row[1])
     row[3] = math.asin(min(1.0, max(-1.0, uy))) / DEG
-    row[11], row[12], row[13] = ux, uy, uz
-    row[4] = row[5] = 0.0
-    row[6], row[7] = _slacks(P, row[1], row[3], 0.0, False)
-    row[8], row[9] = _slacks(P, row[2], _f2(row[3]), 0.0, False)
-    row[10] = 0.0 if use_r else 1.0
-    if use_r and max(row[7], row[9]) >= -ROUNDING_DEG:
-        _read_r(P, geo, wx, wy, wz, row)
+    if use_r:  # the humeral frame as `inverse.pose_margin` builds it
+        dh, df, sin_e, cos_e = P[P_DH], P[P_DF], geo[11], geo[13]
+        yx = ((wx - dh * ux) / df + sin_e * ux) / cos_e  # Q ey = (w + sin E u) / cos E
+        yy = ((wy - dh * uy) / df + sin_e * uy) / cos_e
+        yz = ((wz - dh * uz) / df + sin_e * uz) / cos_e
+        xy = yx * uz - yz * ux  # (Q ey × Q ez)_y with Q ez = -u
+        row[4] = math.atan2(xy, yy) / DEG
+        row[5] = _turned(row[4])
+    else:
+        row[4] = row[5] = 0.0
+    row[6], row[7] = _slacks(P, row[1], row[3], row[4], use_r)
+    row[8], row[9] = _slacks(P, row[2], _f2(row[3]), row[5], use_r)
     return max(row[7], row[9])
-
-
-@njit(nogil=True, cache=True, inline="always")
-def _read_r(P, geo, wx, wy, wz, row):
-    """R of the sample in row and both readings' joint slacks (the humeral frame as
-    `inverse.pose_margin` builds it)."""
-    ux, uy, uz = row[11], row[12], row[13]
-    dh, df, sin_e, cos_e = P[P_DH], P[P_DF], geo[11], geo[13]
-    yx = ((wx - dh * ux) / df + sin_e * ux) / cos_e  # Q ey = (w + sin E u) / cos E
-    yy = ((wy - dh * uy) / df + sin_e * uy) / cos_e
-    yz = ((wz - dh * uz) / df + sin_e * uz) / cos_e
-    xy = yx * uz - yz * ux  # (Q ey × Q ez)_y with Q ez = -u
-    row[4] = math.atan2(xy, yy) / DEG
-    row[5] = _turned(row[4])
-    row[6], row[7] = _slacks(P, row[1], row[3], row[4], True)
-    row[8], row[9] = _slacks(P, row[2], _f2(row[3]), row[5], True)
-    row[10] = 1.0
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -231,20 +219,42 @@ def _beyond_abduction(P, mid, half, open_cut):
     return below or above
 
 
-CIRCLE = 10
+CIRCLE = 16
 """A fibre's numbers for the exact ranges (`_circle`): the latitude's extremes and where
-they are, the roots of A's rate and the sine of the pole guard."""
+they are (0-3), then A's and R's turning points (`_turns`, 4-9 and 10-15)."""
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _circle(geo, out):
+def _turns(n0, n1, n2, d0, d1, d2, out, at):
+    """Where the angle atan2(N, D) of N = n0 + n1 cos ψ + n2 sin ψ, D = d0 + d1 cos ψ +
+    d2 sin ψ turns, into out[at:at + 6]. Its rate has the sign of N'D - ND' =
+    K + Mc cos ψ + Ms sin ψ (the squares cancel: K = n2 d1 - n1 d2, Mc = n2 d0 - n0 d2,
+    Ms = n0 d1 - n1 d0), so it rises between the roots θ ∓ acos(-K/M) (at, at + 1, in
+    [0, 2π)), where it reads out[at + 4], out[at + 5]; out[at + 2] = 1 where there are
+    roots, else it turns one way all round, rising where out[at + 3] = 1."""
+    k = n2 * d1 - n1 * d2
+    mc, ms = n2 * d0 - n0 * d2, n0 * d1 - n1 * d0
+    m = math.sqrt(mc * mc + ms * ms)
+    out[at + 2] = 0.0
+    out[at + 3] = 1.0 if k > 0.0 else 0.0
+    if m > abs(k):
+        half = math.acos(-k / m)
+        theta = math.atan2(ms, mc)
+        for j in range(2):
+            psi = theta - half if j == 0 else theta + half
+            out[at + j] = _turn(psi)
+            cp, sp = math.cos(psi), math.sin(psi)
+            out[at + 4 + j] = math.atan2(n0 + n1 * cp + n2 * sp, d0 + d1 * cp + d2 * sp) / DEG
+        out[at + 2] = 1.0
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _circle(P, geo, wx, wy, wz, use_r, out):
     """The humerus direction u(ψ) = c + a cos ψ + b sin ψ (c = cos α d, a = sin α p,
     b = sin α q) into out: u_y = c_y + ρ cos(ψ − θ) has its largest and smallest latitude
-    at θ and θ + π (0-3), and A = atan2(−u_x, −u_z) turns where
-    u_x u_z' − u_z u_x' = K + M cos(ψ − θA) is zero (a circle's projection: the ψ² terms
-    cancel), at θA ∓ acos(−K/M) (4, 5; out[6] = 1 where there are such roots, and A falls
-    between them), with the readings of A there (7, 8); without roots A turns one way all
-    round, falling where out[9] = 1."""
+    at θ and θ + π (0-3); A = atan2(−u_x, −u_z) and R = atan2((Q ex)_y, (Q ey)_y) are both
+    angles of two such sums (`_turns`): (Q ex)_y = (w_x u_z − w_z u_x) / (dF cos E) and
+    (Q ey)_y = (w_y + (dF sin E − dH) u_y) / (dF cos E), whose terms in u × u cancel."""
     cosal, sinal = geo[0], geo[1]
     cx, cy, cz = cosal * geo[2], cosal * geo[3], cosal * geo[4]
     ax, ay, az = sinal * geo[5], sinal * geo[6], sinal * geo[7]
@@ -255,20 +265,11 @@ def _circle(geo, out):
     out[1] = _turn(theta)
     out[2] = math.asin(max(-1.0, cy - rho)) / DEG
     out[3] = _turn(theta + math.pi)
-    k = ax * bz - az * bx
-    mc, ms = cx * bz - cz * bx, cz * ax - cx * az
-    m = math.sqrt(mc * mc + ms * ms)
-    out[6] = 0.0
-    out[9] = 1.0 if k > 0.0 else 0.0  # without roots A falls all round where K > 0
-    if m > abs(k):
-        half = math.acos(-k / m)
-        theta_a = math.atan2(ms, mc)
-        for j in range(2):
-            psi = theta_a - half if j == 0 else theta_a + half
-            out[4 + j] = _turn(psi)
-            cp, sp = math.cos(psi), math.sin(psi)
-            out[7 + j] = math.atan2(-(cx + ax * cp + bx * sp), -(cz + az * cp + bz * sp)) / DEG
-        out[6] = 1.0
+    _turns(-cx, -ax, -bx, -cz, -az, -bz, out, 4)
+    if use_r:  # the common factor 1 / (dF cos E) > 0 leaves the angle as it is
+        kappa = P[P_DF] * geo[11] - P[P_DH]
+        _turns(wx * cz - wz * cx, wx * az - wz * ax, wx * bz - wz * bx,
+               wy + kappa * cy, kappa * ay, kappa * by, out, 10)
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -312,28 +313,92 @@ def _piece_slack(P, a_lo, a_hi, f_lo, f_hi):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _lifted_slack(P, a_lo, a_hi, f_lo, f_hi):
-    """`_piece_slack` over a lifted range of A, cut into the turns the kernels read."""
-    if a_hi - a_lo >= 360.0:  # every reading
-        return _piece_slack(P, -180.0, 180.0, f_lo, f_hi)
-    m = math.floor((a_lo + 180.0) / 360.0)
+def _unwrap(circ, at, psi0, width, v0, v1):
+    """The range (degrees, lifted from v0) of an angle over [psi0, psi0 + width] with its
+    turning points at circ[at:at + 6] (`_turns`) and readings v0, v1 at the ends: it is
+    monotone between the turning points, so each stretch's wrapped change takes the sign
+    its side of the roots says (a change of the wrong sign went round)."""
+    t1 = t2 = width
+    roots = circ[at + 2] != 0.0
+    if roots:
+        t1 = min(_after(circ[at], psi0), width)
+        t2 = min(_after(circ[at + 1], psi0), width)
+    w1, w2 = circ[at + 4], circ[at + 5]
+    if t2 < t1:
+        t1, t2, w1, w2 = t2, t1, w2, w1
+    v = lo = hi = v0
+    start = 0.0
+    for j in range(3):
+        end, read = (t1, w1) if j == 0 else ((t2, w2) if j == 1 else (width, v1))
+        if end == width and j < 2:
+            continue
+        delta = read - v
+        delta -= 360.0 * math.floor(delta / 360.0 + 0.5)
+        if roots:  # rising between the roots
+            rising = _after(_turn(psi0 + 0.5 * (start + end)), circ[at]) \
+                < _after(circ[at + 1], circ[at])
+        else:
+            rising = circ[at + 3] != 0.0
+        if rising and delta < 0.0:
+            delta += 360.0
+        elif not rising and delta > 0.0:
+            delta -= 360.0
+        v += delta
+        lo, hi = min(lo, v), max(hi, v)
+        start = end
+    return lo, hi
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _rotation_slack(P, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi):
+    """Upper bound of the rotation slack over R in [r_lo, r_hi] at any A in [a_lo, a_hi]
+    and F in [f_lo, f_hi] as the kernels read them: the limits are bilinear in A and F
+    (eq. 9), so their middle and width are extreme at the box's corners."""
+    m_lo, m_hi, wide = 1e300, -1e300, -1e300
+    for a in (a_lo, a_hi):
+        for f in (f_lo, f_hi):
+            lo, hi = rotation_limits(P, a, f)
+            m_lo, m_hi = min(m_lo, 0.5 * (lo + hi)), max(m_hi, 0.5 * (lo + hi))
+            wide = max(wide, hi - lo)
+    return _range_slack(r_lo, r_hi, 0.0, wide, m_lo, m_hi)
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi):
+    """Upper bound of one Euler reading's joint slack over lifted ranges of A, F and R,
+    cut into the turns the kernels read A and F in (the flexion limits follow A, the
+    rotation limits A and F)."""
     best = -1e300
-    while -180.0 + 360.0 * m <= a_hi:
-        lo = max(a_lo - 360.0 * m, -180.0)
-        hi = min(a_hi - 360.0 * m, 180.0)
-        if lo <= hi:
-            best = max(best, _piece_slack(P, lo, hi, f_lo, f_hi))
-        m += 1
+    ma = math.floor((a_lo + 180.0) / 360.0)
+    while -180.0 + 360.0 * ma <= a_hi:
+        pa_lo = max(a_lo - 360.0 * ma, -180.0) if a_hi - a_lo < 360.0 else -180.0
+        pa_hi = min(a_hi - 360.0 * ma, 180.0) if a_hi - a_lo < 360.0 else 180.0
+        ma += 1
+        if pa_lo > pa_hi:
+            continue
+        s = _piece_slack(P, pa_lo, pa_hi, f_lo, f_hi)
+        if use_r and s >= best:
+            sr = -1e300
+            mf = math.floor((f_lo + 180.0) / 360.0)
+            while -180.0 + 360.0 * mf <= f_hi:
+                pf_lo = max(f_lo - 360.0 * mf, -180.0)
+                pf_hi = min(f_hi - 360.0 * mf, 180.0)
+                mf += 1
+                if pf_lo <= pf_hi:
+                    sr = max(sr, _rotation_slack(P, pa_lo, pa_hi, pf_lo, pf_hi, r_lo, r_hi))
+            s = min(s, sr)
+        best = max(best, s)
+        if a_hi - a_lo >= 360.0:  # every reading at once
+            break
     return best
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _exact_bound(P, circ, r0, r1):
-    """Upper bounds (degrees) of the abduction/flexion slack of both Euler readings over
-    the interval between samples r0, r1, from the exact ranges of F and A there: F from
-    u_y's extremes, A unwrapped from r0 through the roots of its rate to r1 (monotone
-    between them, in the direction the roots' side says), 1e300 near a pole; and the
-    largest |F| there."""
+def _exact_bound(P, circ, use_r, r0, r1):
+    """Upper bounds (degrees) of the joint slack of both Euler readings over the interval
+    between samples r0, r1, from the exact ranges of F, A and (use_r) R there: F from u_y's
+    extremes, A and R unwrapped through their turning points (`_unwrap`); 1e300 near a
+    pole. Also the largest |F| there."""
     psi0, width = r0[0], r1[0] - r0[0]
     f_lo, f_hi = min(r0[3], r1[3]), max(r0[3], r1[3])
     if _after(circ[1], psi0) <= width:
@@ -343,55 +408,24 @@ def _exact_bound(P, circ, r0, r1):
     top = max(abs(f_lo), abs(f_hi))
     if top >= POLE_DEG:
         return 1e300, 1e300, top
-    # the roots of A's rate within the interval, in order: A is monotone between them
-    t1 = t2 = width
-    if circ[6] != 0.0:
-        t1 = _after(circ[4], psi0)
-        t2 = _after(circ[5], psi0)
-        t1 = t1 if t1 < width else width
-        t2 = t2 if t2 < width else width
-    a1, a2 = circ[7], circ[8]
-    if t2 < t1:
-        t1, t2, a1, a2 = t2, t1, a2, a1
-    a = a_lo = a_hi = r0[1]
-    at = 0.0
-    for j in range(3):
-        end, read = (t1, a1) if j == 0 else ((t2, a2) if j == 1 else (width, r1[1]))
-        if end == width and j < 2:
-            continue
-        delta = read - a
-        delta -= 360.0 * math.floor(delta / 360.0 + 0.5)
-        if circ[6] != 0.0:
-            # A falls between the roots (where its rate's K + M cos(.) is positive)
-            falling = _after(_turn(psi0 + 0.5 * (at + end)), circ[4]) \
-                < _after(circ[5], circ[4])
-        else:
-            falling = circ[9] != 0.0
-        # the reading is monotone here: a wrapped change of the wrong sign went round
-        if falling and delta > 0.0:
-            delta -= 360.0
-        elif not falling and delta < 0.0:
-            delta += 360.0
-        a += delta
-        a_lo, a_hi = min(a_lo, a), max(a_hi, a)
-        at = end
-    first = _lifted_slack(P, a_lo, a_hi, f_lo, f_hi)
-    second = _lifted_slack(P, a_lo + 180.0, a_hi + 180.0, 180.0 - f_hi, 180.0 - f_lo)
+    a_lo, a_hi = _unwrap(circ, 4, psi0, width, r0[1], r1[1])
+    r_lo = r_hi = 0.0
+    if use_r:
+        r_lo, r_hi = _unwrap(circ, 10, psi0, width, r0[4], r1[4])
+    first = _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi)
+    second = _reading_slack(P, use_r, a_lo + 180.0, a_hi + 180.0, 180.0 - f_hi, 180.0 - f_lo,
+                            r_lo + 180.0, r_hi + 180.0)
     return first, second, top
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _interval_bound(P, geo, circ, wx, wy, wz, use_r, r0, r1, raw, open_cut):
+def _interval_bound(P, geo, circ, use_r, r0, r1, raw, open_cut):
     """Upper bound (degrees) of the joint slack over the interval between samples r0, r1:
     the exact ranges' bound of abduction and flexion where it proves the interval, else
     with the Lipschitz bound of each reading (which covers the rotation)."""
-    exact1, exact2, top = _exact_bound(P, circ, r0, r1)
+    exact1, exact2, top = _exact_bound(P, circ, use_r, r0, r1)
     if max(exact1, exact2) < -ROUNDING_DEG:
         return max(exact1, exact2)
-    if r0[10] == 0.0:
-        _read_r(P, geo, wx, wy, wz, r0)
-    if r1[10] == 0.0:
-        _read_r(P, geo, wx, wy, wz, r1)
     width = r1[0] - r0[0]
     lf = geo[1] / DEG  # F's speed: the humerus direction moves sin(alpha) per radian
     if top >= POLE_DEG:
@@ -445,11 +479,11 @@ def direction_bound(P, geo, x, y, z):
     mid = np.empty(ROW)
     raw = np.empty(4)
     circ = np.empty(CIRCLE)
-    _circle(geo, circ)
+    _circle(P, geo, wx, wy, wz, use_r, circ)
     while top > 0:
         top -= 1
         r0, r1 = stack[2 * top], stack[2 * top + 1]
-        bound = _interval_bound(P, geo, circ, wx, wy, wz, use_r, r0, r1, raw, open_cut)
+        bound = _interval_bound(P, geo, circ, use_r, r0, r1, raw, open_cut)
         if bound < -ROUNDING_DEG:
             best = max(best, bound)
             continue
