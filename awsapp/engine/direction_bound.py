@@ -72,8 +72,12 @@ ROUNDING_DEG = 1e-3
 to rounding (a few 1e-9 of a degree)."""
 
 POLE_DEG = 89.5
-"""An interval that may come this close to a pole (cos F → 0, A turning without bound) is
-not bounded."""
+"""An interval that may come this close to a pole (cos F → 0, A turning without bound) has
+no Lipschitz bound."""
+
+EXACT_POLE_DEG = 89.999
+"""The exact ranges hold however fast A and R turn near a pole; only where the arc passes
+the pole itself (A undefined) do they give up."""
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -406,7 +410,7 @@ def _exact_bound(P, circ, use_r, r0, r1):
     if _after(circ[3], psi0) <= width:
         f_lo = circ[2]
     top = max(abs(f_lo), abs(f_hi))
-    if top >= POLE_DEG:
+    if top >= EXACT_POLE_DEG:
         return 1e300, 1e300, top
     a_lo, a_hi = _unwrap(circ, 4, psi0, width, r0[1], r1[1])
     r_lo = r_hi = 0.0
@@ -429,10 +433,10 @@ def _interval_bound(P, geo, circ, use_r, r0, r1, raw, open_cut):
     width = r1[0] - r0[0]
     lf = geo[1] / DEG  # F's speed: the humerus direction moves sin(alpha) per radian
     if top >= POLE_DEG:
-        return 1e300
+        return max(exact1, exact2)
     la = lf / math.cos(top * DEG)
     if la * width >= 180.0:
-        return 1e300
+        return max(exact1, exact2)
     # R's speed: -cos(alpha) + A' sin F (the arm turns about the shoulder-wrist axis)
     lr = abs(geo[0]) / DEG + la * math.sin(top * DEG)
     raw[0], raw[1], raw[2], raw[3] = r0[6], r0[7], r1[6], r1[7]
