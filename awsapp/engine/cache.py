@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-ENGINE_VERSION = "7"
+ENGINE_VERSION = "8"
 """Bump whenever a change alters computed numbers, so old cache entries are not used."""
 
 _MEMORY_ENTRIES = 64

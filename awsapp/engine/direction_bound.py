@@ -57,8 +57,8 @@ from .params import DEG, MODEL_NO_GIRDLE, P_AM, P_AMAX, P_DF, P_DH, P_DSG, P_EM,
 
 BOUND_SAMPLES = 4
 """Samples of the first pass around the circle (every 90°); finer passes only where the
-bound needs them. With the exact ranges 4 took the least time of 2, 3, 4, 6 and 8 on a
-cohort row's proved points (3.3 µs against 4.6 µs with 8; docs/cohorts.md)."""
+bound needs them. With the exact ranges, 2, 3 and 4 took the same time on six cohort rows'
+exact tests, and all three 20-40 % less than 8 (docs/cohorts.md)."""
 
 BOUND_DEPTH = 11
 """How often an interval may be halved (to 90°/2048 ≈ 0.04°): 11 proves every point that
