@@ -8,10 +8,12 @@ is ignored and recomputed.
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import os
 import tempfile
 import threading
+import zipfile
 from collections import OrderedDict
 from pathlib import Path
 
@@ -21,6 +23,13 @@ ENGINE_VERSION = "7"
 """Bump whenever a change alters computed numbers, so old cache entries are not used."""
 
 _MEMORY_ENTRIES = 64
+
+STORED = frozenset({"points"})
+"""Arrays written to the .npz without compression: the wrist points are float32
+coordinates that deflate by 7 % at zlib's level 6, for 3-4 ms of a cohort row's 200
+(issue 28). The others (the occupancy field, mostly zeros) deflate at level 1: 0.7 ms
+instead of 2.4 ms, 10 kB instead of 6 kB. np.load reads either member alike, and entries
+written by np.savez_compressed before read as they always did."""
 
 
 def cache_dir() -> Path:
@@ -76,10 +85,9 @@ class ResultCache:
         try:
             directory = self.directory
             directory.mkdir(parents=True, exist_ok=True, mode=0o700)
-            arrays = {k: v for k, v in entry.items() if k != "meta"}
             fd, tmp = tempfile.mkstemp(dir=directory, suffix=".tmp")
             with os.fdopen(fd, "wb") as fh:
-                np.savez_compressed(fh, meta=np.array(json.dumps(entry["meta"])), **arrays)
+                _write_npz(fh, entry)
             os.replace(tmp, directory / f"{key}.npz")
         except OSError:
             pass  # a cache that cannot be written only costs time
@@ -94,6 +102,21 @@ class ResultCache:
             self._memory.move_to_end(key)
             while len(self._memory) > _MEMORY_ENTRIES:
                 self._memory.popitem(last=False)
+
+
+def _write_npz(fh, entry: dict) -> None:
+    """The entry as np.savez_compressed writes it (meta as a JSON string array, one .npy
+    member per array), each member compressed or stored as STORED says."""
+    arrays = {"meta": np.array(json.dumps(entry["meta"])),
+              **{k: v for k, v in entry.items() if k != "meta"}}
+    with zipfile.ZipFile(fh, "w", allowZip64=True) as zf:
+        for name, value in arrays.items():
+            buf = io.BytesIO()
+            np.lib.format.write_array(buf, np.asanyarray(value), allow_pickle=False)
+            if name in STORED:
+                zf.writestr(f"{name}.npy", buf.getvalue(), zipfile.ZIP_STORED)
+            else:
+                zf.writestr(f"{name}.npy", buf.getvalue(), zipfile.ZIP_DEFLATED, 1)
 
 
 DEFAULT_CACHE = ResultCache()
