@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -40,10 +41,16 @@ class WorkspaceResult:
     occupancy: Occupancy
     points: np.ndarray
     shoulder_cm: np.ndarray
-    indices: dict
     elapsed_s: float
     notes: list[str] = field(default_factory=list)
     from_cache: bool = False
+
+    @cached_property
+    def indices(self) -> dict:
+        """`compute_indices` of this workspace, on first use: a cohort's normal arm is
+        scaled and mirrored for its volume alone, and the window reads no index, while
+        the indices of the field of one row cost 1-2 ms (issue 28)."""
+        return compute_indices(self.occupancy, self.shoulder_cm, self.inputs.side)
 
     @property
     def rel_error(self) -> float:
@@ -70,8 +77,8 @@ class WorkspaceResult:
                              self.inputs.segments_cm),
             settings=self.settings, volume_dm3=self.volume_dm3, error_dm3=self.error_dm3,
             method=self.method, converged=self.converged, levels=self.levels, occupancy=occ,
-            points=pts, shoulder_cm=shoulder, indices=compute_indices(occ, shoulder, side),
-            elapsed_s=self.elapsed_s, notes=self.notes, from_cache=self.from_cache)
+            points=pts, shoulder_cm=shoulder, elapsed_s=self.elapsed_s, notes=self.notes,
+            from_cache=self.from_cache)
 
     def scaled(self, inputs: ArmInputs) -> WorkspaceResult:
         """This workspace for the same ranges of motion at another height and side.
@@ -101,8 +108,7 @@ class WorkspaceResult:
             settings=self.settings, volume_dm3=own.volume_dm3 * cube,
             error_dm3=own.error_dm3 * cube, method=own.method, converged=own.converged,
             levels=levels, occupancy=occ, points=points, shoulder_cm=shoulder,
-            indices=compute_indices(occ, shoulder, "left"), elapsed_s=own.elapsed_s,
-            notes=own.notes, from_cache=own.from_cache)
+            elapsed_s=own.elapsed_s, notes=own.notes, from_cache=own.from_cache)
         return left if inputs.side == "left" else left.mirrored()
 
     def to_json(self) -> dict:
@@ -195,6 +201,5 @@ def compute(inputs: ArmInputs, settings: Settings | None = None, progress=None, 
         inputs=inputs, settings=settings, volume_dm3=meta["volume_cm3"] / 1000,
         error_dm3=meta["error_cm3"] / 1000, method=meta["method"],
         converged=meta["converged"], levels=meta["levels"], occupancy=occ, points=points,
-        shoulder_cm=shoulder, indices=compute_indices(occ, shoulder, inputs.side),
-        elapsed_s=time.perf_counter() - start, notes=list(meta["notes"]),
+        shoulder_cm=shoulder, elapsed_s=time.perf_counter() - start, notes=list(meta["notes"]),
         from_cache=from_cache)
