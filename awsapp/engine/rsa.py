@@ -52,6 +52,7 @@ than the grid's spacing (about 3° at 20 000 points) slips between nodes
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import numpy as np
 
@@ -78,6 +79,15 @@ def hemisphere_directions(n_points: int) -> np.ndarray:
     ring = np.sqrt(1.0 - y * y)
     phi = i * math.pi * (3.0 - math.sqrt(5.0))  # golden angle
     return np.stack([ring * np.cos(phi), y, ring * np.sin(phi)], axis=1)
+
+
+@lru_cache(maxsize=4)
+def _directions(n_points: int) -> np.ndarray:
+    """`hemisphere_directions`, read-only and made once per size: every row asks for the
+    same 20 000 (0.7 ms of trigonometry a row)."""
+    dirs = hemisphere_directions(n_points)
+    dirs.flags.writeable = False
+    return dirs
 
 
 def occupancy_reached(occ: Occupancy, pts: np.ndarray) -> np.ndarray:
@@ -116,11 +126,11 @@ def lattice_reached(reached, dirs: np.ndarray) -> np.ndarray:
     j = np.minimum((dirs[:, 1] * ny).astype(np.int64), ny - 1)
     az = np.mod(np.arctan2(dirs[:, 2], dirs[:, 0]), 2.0 * math.pi)
     k = np.minimum((az / (2.0 * math.pi / nphi)).astype(np.int64), nphi - 1)
-    count = np.zeros(len(dirs), dtype=np.int64)
-    for dj in range(-1, 3):
-        rows = np.clip(j + dj, 0, ny)
-        for dk in range(-1, 3):
-            count += value[rows, (k + dk) % nphi]
+    # reached nodes of each grid cell's 4 × 4 block, counted once per cell (ny × nφ, a
+    # sixth of the directions) and looked up per direction
+    rows = np.clip(np.arange(ny)[:, None] + np.arange(-1, 3), 0, ny)
+    cols = (np.arange(nphi)[:, None] + np.arange(-1, 3)) % nphi
+    count = value[rows[:, :, None, None], cols].sum(axis=(1, 3))[j, k]
     hit = count == 16
     mixed = np.flatnonzero((count > 0) & (count < 16))
     if len(mixed):
@@ -177,7 +187,7 @@ def _surface_area(inputs: ArmInputs, settings: Settings, n_points: int,
     radius = radius_fraction * seg.reach
     lateral = -1.0 if inputs.side == "left" else 1.0
     shoulder = np.array([lateral * seg.shoulder_girdle, 0.0, 0.0])
-    dirs = hemisphere_directions(n_points)
+    dirs = _directions(n_points)
     hit = lattice_reached(lambda d: _reached(inputs, settings, shoulder + radius * d), dirs)
     out = lateral * dirs[:, 0] > 0
     above = dirs[:, 2] > 0
