@@ -32,6 +32,12 @@ _NEW = ~_EVEN
 # bit b of a cube's corner mask is corner (b>>2 & 1, b>>1 & 1, b & 1)
 _CORNERS = np.array([[(b >> 2) & 1, (b >> 1) & 1, b & 1] for b in range(8)])
 _BITS = (1 << np.arange(8)).astype(np.uint8)
+_POPCOUNT = np.unpackbits(np.arange(256, dtype=np.uint8)[:, None], axis=1).sum(axis=1)
+"""Reachable corners of each corner mask (a look-up: unpacking the bits of every cube cost
+a cohort row 1 ms)."""
+# refine: the fine-lattice position (in a cube's 3 x 3 x 3 block) of child c's corner b
+_CHILD_CORNERS = np.array([[(ci + i) * 9 + (cj + j) * 3 + ck + k for i, j, k in _CORNERS]
+                           for ci, cj, ck in _CORNERS])
 
 
 def _reachable(runner, test, pts, span):
@@ -91,7 +97,7 @@ def first_level(runner, test, origin, h, n, hit_grid, span):
 def _classify(mask_grid, cells, hit_grid):
     """Split level-0 cells into inner / surface by corner masks and sweep hits."""
     masks = mask_grid[tuple(cells.T)]
-    count = np.unpackbits(masks[:, None], axis=1).sum(axis=1)
+    count = _POPCOUNT[masks]
     inner = count == 8
     surface = ~inner & ((count > 0) | hit_grid[tuple(cells.T)])
     return cells[inner], cells[surface], masks[surface]
@@ -121,7 +127,7 @@ def midway_share(masks: np.ndarray) -> np.ndarray:
 
 def corner_share(masks: np.ndarray) -> float:
     """Estimated number of cubes filled, counting each by its share of reachable corners."""
-    return float(np.unpackbits(masks[:, None], axis=1).sum()) / 8.0
+    return float(_POPCOUNT[masks].sum()) / 8.0
 
 
 def refine(runner, test, origin, h, cells, masks, span):
@@ -133,32 +139,38 @@ def refine(runner, test, origin, h, cells, masks, span):
     if m == 0:
         return cells, cells, masks, 0
     hc = h / 2.0
-    block = 2 * cells[:, None, :] + _OFF3[None, :, :]  # (m, 27, 3) fine-lattice corners
-    new = block[:, _NEW].reshape(-1, 3)
-    size = int(new.max()) + 2
-    keys = (new[:, 0].astype(np.int64) * size + new[:, 1]) * size + new[:, 2]
-    uniq, inverse = np.unique(keys, return_inverse=True)
+    # the new corners' keys on the fine lattice: a cube's key at twice its cell plus each
+    # offset's key (integers, so the same keys as of the corners themselves); the largest
+    # coordinate, 2 max + 2, is a new corner's
+    size = 2 * int(cells.max()) + 4
+    offsets = (_OFF3[_NEW, 0] * size + _OFF3[_NEW, 1]) * size + _OFF3[_NEW, 2]
+    keys = (_keys(2 * cells, size)[:, None] + offsets[None, :]).reshape(-1)
+    uniq, inverse = _unique(keys, size ** 3)
     coords = np.stack([uniq // (size * size), (uniq // size) % size, uniq % size], axis=1)
     values = _reachable(runner, test, origin + coords * hc, span)
     vals = np.zeros((m, 27), dtype=np.uint8)
-    vals[:, _NEW] = values[inverse.reshape(-1)].reshape(m, _NEW.sum())
+    vals[:, _NEW] = values[inverse].reshape(m, _NEW.sum())
     parent_bits = ((masks[:, None] & _BITS[None, :]) > 0).astype(np.uint8)  # (m, 8)
-    for b, (i, j, k) in enumerate(_CORNERS):  # the parent's corners sit at even positions
-        vals[:, (2 * i) * 9 + (2 * j) * 3 + 2 * k] = parent_bits[:, b]
-    vals = vals.reshape(m, 3, 3, 3)
-    child_cells = []
-    child_masks = []
-    for ci, cj, ck in _CORNERS:
-        mask = np.zeros(m, dtype=np.uint8)
-        for b, (i, j, k) in enumerate(_CORNERS):
-            mask |= vals[:, ci + i, cj + j, ck + k] * np.uint8(1 << b)
-        child_cells.append(2 * cells + np.array([ci, cj, ck]))
-        child_masks.append(mask)
-    child_cells = np.concatenate(child_cells)
-    child_masks = np.concatenate(child_masks)
-    count = np.unpackbits(child_masks[:, None], axis=1).sum(axis=1)
+    vals[:, _EVEN] = parent_bits  # the parent's corners sit at even positions
+    # child-major, as the children are listed: (8, m) masks, one bit per corner
+    child_masks = (vals[:, _CHILD_CORNERS] * _BITS).sum(axis=2, dtype=np.uint8).T.reshape(-1)
+    child_cells = (2 * cells[None, :, :] + _CORNERS[:, None, :]).reshape(-1, 3)
+    count = _POPCOUNT[child_masks]
     surface = (count > 0) & (count < 8)
     return child_cells[count == 8], child_cells[surface], child_masks[surface], len(uniq)
+
+
+def _unique(keys: np.ndarray, span: int) -> tuple[np.ndarray, np.ndarray]:
+    """np.unique(keys, return_inverse=True) of keys in [0, span): by a table of the keys seen,
+    instead of sorting the 19 new corners of every cube (1.3 ms of a cohort row), where the
+    table is no larger than the label grid the strata take after it (DENSE_CELLS bytes, in
+    the memory budget: volume.level_bytes)."""
+    if span > DENSE_CELLS:
+        return np.unique(keys, return_inverse=True)
+    seen = np.zeros(span, dtype=bool)
+    seen[keys] = True
+    uniq = np.flatnonzero(seen)
+    return uniq, np.searchsorted(uniq, keys)
 
 
 def _keys(cells: np.ndarray, size: int) -> np.ndarray:

@@ -115,8 +115,8 @@ FIELD_BYTES_PER_CELL = 4 + 4 + 8 + 8 + 1
 its mirror (right arm), and compute_indices' float64 copy, one float64 product and a bool."""
 
 SPARSE_BYTES_PER_CUBE = 12_000
-"""Peak bytes per surface cube split by the converged method: continuum.refine's (m, 27, 3)
-int64 block, its (m, 19, 3) new corners, their keys and np.unique's sort (about 3 kB), and
+"""Peak bytes per surface cube split by the converged method: continuum.refine's keys of its
+19 new corners, np.unique's sort, their points and the (m, 27) corner values (under 3 kB), and
 for each of its about four surface children (the surface quadruples with each halving)
 Strata's (27, 3) int64 neighbourhood and stratified_volume's points, up to 32 per cube,
 with their random draws and hits (about 2.2 kB). Measured peaks are 2-2.5 times lower
