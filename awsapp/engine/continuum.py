@@ -352,10 +352,14 @@ def _union_draw(rng, origin, cells, sizes, masks=None):
         pts = origin + (cells[pick] + local) * sizes[pick, None]
         if bits is None:
             return pts, None
+        # corner (i, j, k)'s weight, ((x or 1 - x) (y or 1 - y)) (z or 1 - z), added corner
+        # by corner as a sum of the eight; the four (x, y) products are shared
+        axes = (1.0 - local, local)
+        xy = {(i, j): axes[i][:, 0] * axes[j][:, 1] for i in (0, 1) for j in (0, 1)}
+        chosen = bits[pick]
         control = np.zeros(n)
-        for b, corner in enumerate(_CORNERS):
-            w = np.prod(np.where(corner[None, :] == 1, local, 1.0 - local), axis=1)
-            control += bits[pick, b] * w
+        for b, (i, j, k) in enumerate(_CORNERS):
+            control += chosen[:, b] * (xy[i, j] * axes[k][:, 2])
         return pts, control
     return draw
 
