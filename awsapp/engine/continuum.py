@@ -338,16 +338,39 @@ class _Stratum:
         return (self.volume * self.spread()) ** 2 / max(self.n - 1, 1)
 
 
+def _picker(rng, weights: np.ndarray):
+    """`pick(n)`: `rng.choice(len(weights), size=n, p=weights)` as numpy 2 draws it (the
+    cumulative weights over their last, one `rng.random` number per point, the first cube
+    whose cumulative weight exceeds it), so the same cubes from the same stream; but each
+    point starts from a guide table of 2 m slots and steps up to its cube, instead of a
+    binary search whose mispredicted branches cost 1.4 ms per 20 000 points."""
+    cdf = weights.cumsum()
+    cdf /= cdf[-1]
+    slots = 2 * len(cdf)
+    guide = np.searchsorted(cdf, np.arange(slots) / slots, side="right")
+
+    def pick(n):
+        u = rng.random(n)
+        # the slot below u's own, whose first cube is surely not past u's
+        idx = guide[np.maximum((u * slots).astype(np.int64) - 1, 0)]
+        todo = np.flatnonzero(cdf[idx] <= u)
+        while len(todo):
+            idx[todo] += 1
+            todo = todo[cdf[idx[todo]] <= u[todo]]
+        return idx
+    return pick
+
+
 def _union_draw(rng, origin, cells, sizes, masks=None):
     """Uniform points over the union of cubes (corner `cells` in units of `sizes`, cm); with
     the cubes' corner masks, each point's control is the trilinear interpolation of its
     cube's eight corner values (its mean over a cube is the cube's corner share)."""
-    weights = sizes ** 3 / (sizes ** 3).sum()
+    pick_cubes = _picker(rng, sizes ** 3 / (sizes ** 3).sum())
     bits = None if masks is None else \
         ((masks[:, None] & _BITS[None, :]) > 0).astype(np.float64)  # (m, 8)
 
     def draw(n):
-        pick = rng.choice(len(cells), size=n, p=weights)
+        pick = pick_cubes(n)
         local = rng.random((n, 3))
         pts = origin + (cells[pick] + local) * sizes[pick, None]
         if bits is None:
