@@ -161,16 +161,19 @@ def refine(runner, test, origin, h, cells, masks, span):
 
 
 def _unique(keys: np.ndarray, span: int) -> tuple[np.ndarray, np.ndarray]:
-    """np.unique(keys, return_inverse=True) of keys in [0, span): by a table of the keys seen,
-    instead of sorting the 19 new corners of every cube (1.3 ms of a cohort row), where the
-    table is no larger than the label grid the strata take after it (DENSE_CELLS bytes, in
-    the memory budget: volume.level_bytes)."""
+    """np.unique(keys, return_inverse=True) of keys in [0, span): from tables of the keys
+    seen and of their ranks, instead of sorting the 19 new corners of every cube (2 ms of a
+    cohort row), where the tables take no more than the strata's label grid and its masks
+    after them (DENSE_CELLS cells, 4 bytes a cell: volume.level_bytes)."""
     if span > DENSE_CELLS:
         return np.unique(keys, return_inverse=True)
     seen = np.zeros(span, dtype=bool)
     seen[keys] = True
     uniq = np.flatnonzero(seen)
-    return uniq, np.searchsorted(uniq, keys)
+    del seen
+    rank = np.empty(span, dtype=np.int32)
+    rank[uniq] = np.arange(len(uniq), dtype=np.int32)
+    return uniq, rank[keys]
 
 
 def _keys(cells: np.ndarray, size: int) -> np.ndarray:
