@@ -32,6 +32,12 @@ _NEW = ~_EVEN
 # bit b of a cube's corner mask is corner (b>>2 & 1, b>>1 & 1, b & 1)
 _CORNERS = np.array([[(b >> 2) & 1, (b >> 1) & 1, b & 1] for b in range(8)])
 _BITS = (1 << np.arange(8)).astype(np.uint8)
+_POPCOUNT = np.unpackbits(np.arange(256, dtype=np.uint8)[:, None], axis=1).sum(axis=1)
+"""Reachable corners of each corner mask (a look-up: unpacking the bits of every cube cost
+a cohort row 1 ms)."""
+# refine: the fine-lattice position (in a cube's 3 x 3 x 3 block) of child c's corner b
+_CHILD_CORNERS = np.array([[(ci + i) * 9 + (cj + j) * 3 + ck + k for i, j, k in _CORNERS]
+                           for ci, cj, ck in _CORNERS])
 
 
 def _reachable(runner, test, pts, span):
@@ -91,7 +97,7 @@ def first_level(runner, test, origin, h, n, hit_grid, span):
 def _classify(mask_grid, cells, hit_grid):
     """Split level-0 cells into inner / surface by corner masks and sweep hits."""
     masks = mask_grid[tuple(cells.T)]
-    count = np.unpackbits(masks[:, None], axis=1).sum(axis=1)
+    count = _POPCOUNT[masks]
     inner = count == 8
     surface = ~inner & ((count > 0) | hit_grid[tuple(cells.T)])
     return cells[inner], cells[surface], masks[surface]
@@ -121,7 +127,7 @@ def midway_share(masks: np.ndarray) -> np.ndarray:
 
 def corner_share(masks: np.ndarray) -> float:
     """Estimated number of cubes filled, counting each by its share of reachable corners."""
-    return float(np.unpackbits(masks[:, None], axis=1).sum()) / 8.0
+    return float(_POPCOUNT[masks].sum()) / 8.0
 
 
 def refine(runner, test, origin, h, cells, masks, span):
@@ -133,32 +139,41 @@ def refine(runner, test, origin, h, cells, masks, span):
     if m == 0:
         return cells, cells, masks, 0
     hc = h / 2.0
-    block = 2 * cells[:, None, :] + _OFF3[None, :, :]  # (m, 27, 3) fine-lattice corners
-    new = block[:, _NEW].reshape(-1, 3)
-    size = int(new.max()) + 2
-    keys = (new[:, 0].astype(np.int64) * size + new[:, 1]) * size + new[:, 2]
-    uniq, inverse = np.unique(keys, return_inverse=True)
+    # the new corners' keys on the fine lattice: a cube's key at twice its cell plus each
+    # offset's key (integers, so the same keys as of the corners themselves); the largest
+    # coordinate, 2 max + 2, is a new corner's
+    size = 2 * int(cells.max()) + 4
+    offsets = (_OFF3[_NEW, 0] * size + _OFF3[_NEW, 1]) * size + _OFF3[_NEW, 2]
+    keys = (_keys(2 * cells, size)[:, None] + offsets[None, :]).reshape(-1)
+    uniq, inverse = _unique(keys, size ** 3)
     coords = np.stack([uniq // (size * size), (uniq // size) % size, uniq % size], axis=1)
     values = _reachable(runner, test, origin + coords * hc, span)
     vals = np.zeros((m, 27), dtype=np.uint8)
-    vals[:, _NEW] = values[inverse.reshape(-1)].reshape(m, _NEW.sum())
+    vals[:, _NEW] = values[inverse].reshape(m, _NEW.sum())
     parent_bits = ((masks[:, None] & _BITS[None, :]) > 0).astype(np.uint8)  # (m, 8)
-    for b, (i, j, k) in enumerate(_CORNERS):  # the parent's corners sit at even positions
-        vals[:, (2 * i) * 9 + (2 * j) * 3 + 2 * k] = parent_bits[:, b]
-    vals = vals.reshape(m, 3, 3, 3)
-    child_cells = []
-    child_masks = []
-    for ci, cj, ck in _CORNERS:
-        mask = np.zeros(m, dtype=np.uint8)
-        for b, (i, j, k) in enumerate(_CORNERS):
-            mask |= vals[:, ci + i, cj + j, ck + k] * np.uint8(1 << b)
-        child_cells.append(2 * cells + np.array([ci, cj, ck]))
-        child_masks.append(mask)
-    child_cells = np.concatenate(child_cells)
-    child_masks = np.concatenate(child_masks)
-    count = np.unpackbits(child_masks[:, None], axis=1).sum(axis=1)
+    vals[:, _EVEN] = parent_bits  # the parent's corners sit at even positions
+    # child-major, as the children are listed: (8, m) masks, one bit per corner
+    child_masks = (vals[:, _CHILD_CORNERS] * _BITS).sum(axis=2, dtype=np.uint8).T.reshape(-1)
+    child_cells = (2 * cells[None, :, :] + _CORNERS[:, None, :]).reshape(-1, 3)
+    count = _POPCOUNT[child_masks]
     surface = (count > 0) & (count < 8)
     return child_cells[count == 8], child_cells[surface], child_masks[surface], len(uniq)
+
+
+def _unique(keys: np.ndarray, span: int) -> tuple[np.ndarray, np.ndarray]:
+    """np.unique(keys, return_inverse=True) of keys in [0, span): from tables of the keys
+    seen and of their ranks, instead of sorting the 19 new corners of every cube (2 ms of a
+    cohort row), where the tables take no more than the strata's label grid and its masks
+    after them (DENSE_CELLS cells, 4 bytes a cell: volume.level_bytes)."""
+    if span > DENSE_CELLS:
+        return np.unique(keys, return_inverse=True)
+    seen = np.zeros(span, dtype=bool)
+    seen[keys] = True
+    uniq = np.flatnonzero(seen)
+    del seen
+    rank = np.empty(span, dtype=np.int32)
+    rank[uniq] = np.arange(len(uniq), dtype=np.int32)
+    return uniq, rank[keys]
 
 
 def _keys(cells: np.ndarray, size: int) -> np.ndarray:
@@ -326,24 +341,51 @@ class _Stratum:
         return (self.volume * self.spread()) ** 2 / max(self.n - 1, 1)
 
 
+def _picker(rng, weights: np.ndarray):
+    """`pick(n)`: `rng.choice(len(weights), size=n, p=weights)` as numpy 2 draws it (the
+    cumulative weights over their last, one `rng.random` number per point, the first cube
+    whose cumulative weight exceeds it), so the same cubes from the same stream; but each
+    point starts from a guide table of 2 m slots and steps up to its cube, instead of a
+    binary search whose mispredicted branches cost 1.4 ms per 20 000 points."""
+    cdf = weights.cumsum()
+    cdf /= cdf[-1]
+    slots = 2 * len(cdf)
+    guide = np.searchsorted(cdf, np.arange(slots) / slots, side="right")
+
+    def pick(n):
+        u = rng.random(n)
+        # the slot below u's own, whose first cube is surely not past u's
+        idx = guide[np.maximum((u * slots).astype(np.int64) - 1, 0)]
+        todo = np.flatnonzero(cdf[idx] <= u)
+        while len(todo):
+            idx[todo] += 1
+            todo = todo[cdf[idx[todo]] <= u[todo]]
+        return idx
+    return pick
+
+
 def _union_draw(rng, origin, cells, sizes, masks=None):
     """Uniform points over the union of cubes (corner `cells` in units of `sizes`, cm); with
     the cubes' corner masks, each point's control is the trilinear interpolation of its
     cube's eight corner values (its mean over a cube is the cube's corner share)."""
-    weights = sizes ** 3 / (sizes ** 3).sum()
+    pick_cubes = _picker(rng, sizes ** 3 / (sizes ** 3).sum())
     bits = None if masks is None else \
         ((masks[:, None] & _BITS[None, :]) > 0).astype(np.float64)  # (m, 8)
 
     def draw(n):
-        pick = rng.choice(len(cells), size=n, p=weights)
+        pick = pick_cubes(n)
         local = rng.random((n, 3))
         pts = origin + (cells[pick] + local) * sizes[pick, None]
         if bits is None:
             return pts, None
+        # corner (i, j, k)'s weight, ((x or 1 - x) (y or 1 - y)) (z or 1 - z), added corner
+        # by corner as a sum of the eight; the four (x, y) products are shared
+        axes = (1.0 - local, local)
+        xy = {(i, j): axes[i][:, 0] * axes[j][:, 1] for i in (0, 1) for j in (0, 1)}
+        chosen = bits[pick]
         control = np.zeros(n)
-        for b, corner in enumerate(_CORNERS):
-            w = np.prod(np.where(corner[None, :] == 1, local, 1.0 - local), axis=1)
-            control += bits[pick, b] * w
+        for b, (i, j, k) in enumerate(_CORNERS):
+            control += chosen[:, b] * (xy[i, j] * axes[k][:, 2])
         return pts, control
     return draw
 
