@@ -4,44 +4,37 @@ limits: the cheap way to say "unreachable" (issue 28).
 In the rotation order RA RF RR the humerus direction u = (−sin A cos F, sin F, −cos A cos F)
 fixes A and F (two Euler readings: (A, F) and (A ± 180°, 180° − F)). A wrist point fixes
 the circle of elbow positions: the fibre of poses is the whole arm turning about the
-shoulder-wrist axis d, u(ψ) = cos α d + sin α (cos ψ p + sin ψ q) (`inverse.fibre_geometry`),
-and R is where the forearm then points about the humerus. If the joint slack s(ψ)
-(degrees, the minimum `inverse._angle_slack` takes, without the elbow, which the point
-alone fixes and `inverse.reach_margin` checks first, and without the body, which could only
-lower it) is below zero for every ψ, no pose is within the limits: the point is
-unreachable.
+shoulder-wrist axis d, u(ψ) = c + a cos ψ + b sin ψ with c = cos α d, a = sin α p,
+b = sin α q (`inverse.fibre_geometry`), and R is where the forearm then points about the
+humerus. If the joint slack s(ψ) (degrees, the minimum `inverse._angle_slack` takes,
+without the elbow, which the point alone fixes and `inverse.reach_margin` checks first,
+and without the body, which could only lower it) is below zero for every ψ, no pose is
+within the limits: the point is unreachable.
 
-The proof is a Lipschitz bound. The arm turns at one radian per radian of ψ about d, so
-the latitude F of u moves at most sin α, the longitude A at most sin α / cos F, and R, from
-the Euler rates (ω = Ȧ ey + Ḟ Ry(A) ex + Ṙ Q ez with ω = d), at most cos α + |Ȧ sin F|; the
-limits' slopes (2004 eqs. 8-9: 1/3 and 1/6 in A for flexion, 7/9 + 2F/810, 4/9 + 5F/810 in A
-and −1/9 + 2A/810, −5/9 + 5A/810 in F for rotation) add theirs. Over an interval of width Δ
-with end values s₀, s₁, s ≤ (s₀ + s₁ + L Δ) / 2, with cos F at the interval's highest
-possible latitude. Where a reading of A or F jumps by 360° (atan2's cut, 180° − F past
-180°) the limits, which depend on them, jump too: each interval is bounded for every
-reading it can reach. Intervals whose bound is not below zero are halved, up to BOUND_DEPTH
-times; a sample within the limits, an interval that reaches a pole, or too many samples
-end the proof unfinished, and the point goes to the full search (`inverse.fibre_search`),
-which starts at that sample. With an abduction range that ends at 180°, the slack just
-past A = −180° tends to −0 and no bound shows it negative: there a reading whose every A
-lies beyond the range counts as proved (`_beyond_abduction`, with its one exception).
-
-The Euler angles are bounded exactly before that (`_exact_bound`, session 12): on an arc
-of the circle u_y = c_y + ρ cos(ψ − θ) gives F's range in closed form, and A and R are
-both angles atan2(N, D) of two sums n0 + n1 cos ψ + n2 sin ψ (A of −u_x and −u_z; R of the
+The proof bounds s over arcs of ψ by the exact ranges of the Euler angles there
+(`_exact_bound`): u_y = c_y + ρ cos(ψ − θ) gives F's range in closed form, and A and R
+are both angles atan2(N, D) of two such first-order sums (A of −u_x and −u_z; R of the
 humeral frame's (Q ex)_y = (w_x u_z − w_z u_x) / (dF cos E) and (Q ey)_y, in which u's
 products cancel), whose rate has the sign of K + M cos(ψ − θ) (the squares cancel too):
-each is monotone between at most two roots, and its range over an arc is unwrapped from
-the ends and the roots. The limits are linear (flexion, in A) and bilinear (rotation, in A
-and F), so over an arc each slack is at most what the ranges' corners allow. Where that
-does not prove an interval, the Lipschitz bound above (with the exact largest |F|) still
-may, with the ends' values. Four first samples suffice where eight did.
+each is monotone between at most two roots, so its range over an arc is unwrapped from the
+ends and the roots (`_turns`, `_unwrap`). The limits are linear (flexion, in A: 2004 eq.
+8) and bilinear (rotation, in A and F: eq. 9), so over an arc each slack is at most what
+the ranges' corners allow; each range is cut into the turns the kernels read A and F in
+(within ±180°), where the limits, which depend on them, jump. Arcs whose bound is not below
+zero are halved, up to BOUND_DEPTH times; a sample within the limits, an arc that reaches
+a pole, or too many samples end the proof unfinished, and the point goes to the full
+search (`inverse.fibre_search`), which starts at that sample. With an abduction range that
+ends at 180°, the slack just past A = −180° tends to −0 and no bound shows it negative:
+there a piece of A from the cut to below the range counts as proved (`_piece_slack`, with
+its one exception).
 
-Nine in ten of the unreached points inside the ball of reach of a cohort row are outside
-the joint limits on their whole fibre (the rest are kept out by the body); this proof finds
-most of them for a few µs instead of the full search's 45-55 µs (docs/cohorts.md). Its
-answer is the full search's whenever it finds a proof: each of that search's poses has a
-slack of at most s(ψ).
+Session 11 bounded the arcs by Lipschitz constants of the Euler angles' speeds; the exact
+ranges (session 12) need no speeds, hold up to the pole and prove more with fewer samples
+(a proved point of a cohort row 5.2-5.8 µs then, 2.6-2.9 µs now; docs/cohorts.md). Nine in
+ten of the unreached points inside the ball of reach of a cohort row are outside the joint
+limits on their whole fibre (the rest are kept out by the body). The proof's answer is
+the full search's whenever it finds a proof: each of that search's poses has a slack of at
+most s(ψ).
 """
 
 from __future__ import annotations
@@ -53,7 +46,7 @@ import numpy as np
 from awsapp.kernel_cache import njit
 
 from .limits import flexion_limits, rotation_limits
-from .params import DEG, MODEL_NO_GIRDLE, P_AM, P_AMAX, P_DF, P_DH, P_DSG, P_EM, P_MODEL
+from .params import DEG, P_AM, P_AMAX, P_DF, P_DH, P_DSG, P_EM
 
 BOUND_SAMPLES = 4
 """Samples of the first pass around the circle (every 90°); finer passes only where the
@@ -61,8 +54,9 @@ bound needs them. With the exact ranges, 2, 3 and 4 took the same time on six co
 exact tests, and all three 20-40 % less than 8 (docs/cohorts.md)."""
 
 BOUND_DEPTH = 11
-"""How often an interval may be halved (to 90°/2048 ≈ 0.04°): 11 proves every point that
-8 samples and 10 halvings did."""
+"""How often an interval may be halved (to 90°/2048 ≈ 0.04°): the proof then decides all
+but one of the 34 328 points of three cohort rows that session 11's proof (8 samples, 10
+halvings) decided."""
 
 BOUND_EVALS = 300
 """Most samples one proof may take before the point goes to the full test."""
@@ -71,42 +65,36 @@ ROUNDING_DEG = 1e-3
 """A proof needs every bound below minus this: the full test's poses are the circle's up
 to rounding (a few 1e-9 of a degree)."""
 
-POLE_DEG = 89.5
-"""An interval that may come this close to a pole (cos F → 0, A turning without bound) has
-no Lipschitz bound."""
-
-EXACT_POLE_DEG = 89.999
-"""The exact ranges hold however fast A and R turn near a pole; only where the arc passes
-the pole itself (A undefined) do they give up."""
+POLE_DEG = 89.999
+"""The exact ranges hold however fast A and R turn near a pole; only an arc that may pass
+the pole itself (A undefined) is not bounded."""
 
 
 @njit(nogil=True, cache=True, inline="always")
 def _slack(v, lo, hi):
     """How far angle v lies inside [lo, hi] (degrees), v read modulo 360°: at least
     `limits.wrap_slack`, which reads v in three turns only, and equal to it at the kernels'
-    own angles; Lipschitz in v, lo and hi wherever they are (lifted readings of A)."""
+    own angles."""
     d = v - 0.5 * (lo + hi)
-    if abs(d) > 180.0:  # seldom: the kernels' angles and their lifts lie within a turn or two
+    if abs(d) > 180.0:  # seldom: the kernels' angles lie within a turn or two
         d -= 360.0 * math.floor(d / 360.0 + 0.5)
     return 0.5 * (hi - lo) - abs(d)
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _slacks(P, a, f, r, use_r):
-    """(abduction/flexion slack, joint slack) in degrees of abduction a, flexion f and
-    (use_r) rotation r in their coupled ranges; a and f may be lifted readings (continued
-    across their cuts)."""
+def _joint_slack(P, a, f, r, use_r):
+    """Joint slack (degrees) of abduction a, flexion f and (use_r) rotation r in their
+    coupled ranges."""
     f_lo, f_hi = flexion_limits(P, a)
     s = min(_slack(a, P[P_AM], P[P_AMAX]), _slack(f, f_lo, f_hi))
     if not use_r:
-        return s, s
+        return s
     r_lo, r_hi = rotation_limits(P, a, f)
-    return s, min(s, _slack(r, r_lo, r_hi))
+    return min(s, _slack(r, r_lo, r_hi))
 
 
-ROW = 10
-"""A sample's numbers: psi, A1, A2, latitude (= F1; F2 = 180° − latitude), R1, R2, and the
-two readings' abduction/flexion and joint slacks."""
+ROW = 6
+"""A sample's numbers: psi, A1, A2, latitude (= F1; F2 = 180° − latitude), R1, R2."""
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -145,82 +133,8 @@ def _sample(P, geo, wx, wy, wz, psi, use_r, row):
         row[5] = _turned(row[4])
     else:
         row[4] = row[5] = 0.0
-    row[6], row[7] = _slacks(P, row[1], row[3], row[4], use_r)
-    row[8], row[9] = _slacks(P, row[2], _f2(row[3]), row[5], use_r)
-    return max(row[7], row[9])
-
-
-@njit(nogil=True, cache=True, inline="always")
-def _lifts(v0, v1, half):
-    """v1 moved by whole turns next to v0, and the turns m (v - 360 m within (-180, 180])
-    the continuous reading can take between them (it stays within half of their mean)."""
-    while v1 - v0 > 180.0:
-        v1 -= 360.0
-    while v1 - v0 < -180.0:
-        v1 += 360.0
-    mid = 0.5 * (v0 + v1)
-    return v1, int(math.ceil((mid - half - 180.0) / 360.0)), \
-        int(math.ceil((mid + half - 180.0) / 360.0))
-
-
-@njit(nogil=True, cache=True, inline="always")
-def _reading_bound(P, use_r, a0, f0, r0, a1, f1, r1, raw, lf, la, lr, width, open_cut):
-    """Bound of one Euler reading's joint slack over an interval of psi, for every reading
-    of A and F the interval can reach. raw: the ends' own slacks (AF, joint, AF, joint),
-    which serve where the readings do not turn. lf, la, lr: the speeds (degrees per radian
-    of psi) of F, A and R."""
-    a1_near, ma_lo, ma_hi = _lifts(a0, a1, 0.5 * la * width)
-    f1_near, mf_lo, mf_hi = _lifts(f0, f1, 0.5 * lf * width)
-    coupled = P[P_MODEL] != MODEL_NO_GIRDLE
-    plain = a1_near == a1 and f1_near == f1 and ma_lo == ma_hi == 0 and mf_lo == mf_hi == 0
-    best = -1e300
-    for ma in range(ma_lo, ma_hi + 1):
-        for mf in range(mf_lo, mf_hi + 1):
-            a0m, a1m = a0 - 360.0 * ma, a1_near - 360.0 * ma
-            f0m, f1m = f0 - 360.0 * mf, f1_near - 360.0 * mf
-            if plain:
-                af0, j0, af1, j1 = raw[0], raw[1], raw[2], raw[3]
-            else:
-                af0, j0 = _slacks(P, a0m, f0m, r0, use_r)
-                af1, j1 = _slacks(P, a1m, f1m, r1, use_r)
-            bound = 0.5 * (af0 + af1 + max(la, lf + la / 3.0) * width)
-            if use_r:
-                # the rotation range's slopes in A and F (2004 eq. 9) at the largest |F|, |A|
-                a_top = max(abs(a0m), abs(a1m)) + 0.5 * la * width
-                f_top = max(abs(f0m), abs(f1m)) + 0.5 * lf * width
-                slope_a = 7.0 / 9.0 + 5.0 * f_top / 810.0 if coupled else 0.0
-                slope_f = 5.0 / 9.0 + 5.0 * a_top / 810.0 if coupled else 0.0
-                speed = lr + slope_a * la + slope_f * lf
-                bound = min(bound, 0.5 * (j0 + j1 + speed * width))
-            if bound >= -ROUNDING_DEG and _beyond_abduction(P, 0.5 * (a0m + a1m),
-                                                           0.5 * la * width, open_cut):
-                bound = -2.0 * ROUNDING_DEG  # every A this reading takes is out of range
-            best = max(best, bound)
-    return best
-
-
-@njit(nogil=True, cache=True, inline="always")
-def _beyond_abduction(P, mid, half, open_cut):
-    """Whether every A a reading can take within half of mid, as the kernels read it (in
-    (-180°, 180°]), lies beyond the abduction range, where the slack is below zero.
-
-    With an abduction range that ends at 180°, the slack of an A just past -180° (which
-    wraps to just past 180°) tends to zero at the cut, so no Lipschitz bound proves it
-    negative there, and a point whose fibre crosses the cut keeps its best slack at -0
-    (2 000 tests of a cohort row with abduction 180°). It is below zero all the same for
-    the kernels' readings of A, which are open at -180°, except where the walk meets the
-    cut exactly: on the shoulder's sagittal plane (where lattice corners lie) it reads A as
-    -180° with the coupled limits of -180°, and some such corners count as reached (margin
-    0.0). So open_cut (the point is off that plane) is required; off it the walk never met
-    the cut exactly in the 357 000 points of eight rows with abduction 180° (docs/cohorts.md)."""
-    lo, hi = max(mid - half, -180.0), min(mid + half, 180.0)
-    a_lo, a_hi = P[P_AM], P[P_AMAX]
-    if lo > hi:
-        return False
-    past_cut = open_cut and a_hi >= 180.0 and mid - half <= -180.0
-    below = hi < a_lo - ROUNDING_DEG and (lo > a_hi - 360.0 + ROUNDING_DEG or past_cut)
-    above = lo > a_hi + ROUNDING_DEG and hi < a_lo + 360.0 - ROUNDING_DEG
-    return below or above
+    return max(_joint_slack(P, row[1], row[3], row[4], use_r),
+               _joint_slack(P, row[2], _f2(row[3]), row[5], use_r))
 
 
 CIRCLE = 16
@@ -302,10 +216,23 @@ def _range_slack(lo, hi, s_lo, s_hi, m_lo, m_hi):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _piece_slack(P, a_lo, a_hi, f_lo, f_hi):
+def _piece_slack(P, a_lo, a_hi, f_lo, f_hi, open_cut):
     """Upper bound of the abduction/flexion slack over A in [a_lo, a_hi] (as the kernels
     read A, within [-180°, 180°]) and any F in [f_lo, f_hi]: the flexion limits are linear in
-    A (eq. 8), so their middle and width are extreme at the ends."""
+    A (eq. 8), so their middle and width are extreme at the ends.
+
+    With an abduction range that ends at 180°, the slack of an A just past -180° (which
+    wraps to just past 180°) tends to zero at the cut, so no bound of the closed piece
+    proves it negative, and a point whose fibre crosses the cut keeps its best slack at -0
+    (2 000 tests of a cohort row with abduction 180°). It is below zero all the same for
+    the kernels' readings of A, which are open at -180°, except where the walk meets the
+    cut exactly: on the shoulder's sagittal plane (where lattice corners lie) it reads A as
+    -180° with the coupled limits of -180°, and some such corners count as reached (margin
+    0.0). So off that plane (open_cut) a piece from the cut to below the range counts as
+    -2 ROUNDING_DEG; off it the walk never met the cut exactly in the 357 000 points of
+    eight rows with abduction 180° (docs/cohorts.md)."""
+    if open_cut and a_lo <= -180.0 and P[P_AMAX] >= 180.0 and a_hi < P[P_AM] - ROUNDING_DEG:
+        return -2.0 * ROUNDING_DEG
     sa = _range_slack(a_lo, a_hi, P[P_AM], P[P_AMAX], 0.5 * (P[P_AM] + P[P_AMAX]),
                       0.5 * (P[P_AM] + P[P_AMAX]))
     lo1, hi1 = flexion_limits(P, a_lo)
@@ -368,7 +295,7 @@ def _rotation_slack(P, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi):
+def _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi, open_cut):
     """Upper bound of one Euler reading's joint slack over lifted ranges of A, F and R,
     cut into the turns the kernels read A and F in (the flexion limits follow A, the
     rotation limits A and F)."""
@@ -380,7 +307,7 @@ def _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi):
         ma += 1
         if pa_lo > pa_hi:
             continue
-        s = _piece_slack(P, pa_lo, pa_hi, f_lo, f_hi)
+        s = _piece_slack(P, pa_lo, pa_hi, f_lo, f_hi, open_cut)
         if use_r and s >= best:
             sr = -1e300
             mf = math.floor((f_lo + 180.0) / 360.0)
@@ -398,7 +325,7 @@ def _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _exact_bound(P, circ, use_r, r0, r1):
+def _exact_bound(P, circ, use_r, r0, r1, open_cut):
     """Upper bounds (degrees) of the joint slack of both Euler readings over the interval
     between samples r0, r1, from the exact ranges of F, A and (use_r) R there: F from u_y's
     extremes, A and R unwrapped through their turning points (`_unwrap`); 1e300 near a
@@ -409,43 +336,17 @@ def _exact_bound(P, circ, use_r, r0, r1):
         f_hi = circ[0]
     if _after(circ[3], psi0) <= width:
         f_lo = circ[2]
-    top = max(abs(f_lo), abs(f_hi))
-    if top >= EXACT_POLE_DEG:
-        return 1e300, 1e300, top
+    if max(abs(f_lo), abs(f_hi)) >= POLE_DEG:
+        return 1e300
     a_lo, a_hi = _unwrap(circ, 4, psi0, width, r0[1], r1[1])
     r_lo = r_hi = 0.0
     if use_r:
         r_lo, r_hi = _unwrap(circ, 10, psi0, width, r0[4], r1[4])
-    first = _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi)
-    second = _reading_slack(P, use_r, a_lo + 180.0, a_hi + 180.0, 180.0 - f_hi, 180.0 - f_lo,
-                            r_lo + 180.0, r_hi + 180.0)
-    return first, second, top
-
-
-@njit(nogil=True, cache=True, inline="always")
-def _interval_bound(P, geo, circ, use_r, r0, r1, raw, open_cut):
-    """Upper bound (degrees) of the joint slack over the interval between samples r0, r1:
-    the exact ranges' bound of abduction and flexion where it proves the interval, else
-    with the Lipschitz bound of each reading (which covers the rotation)."""
-    exact1, exact2, top = _exact_bound(P, circ, use_r, r0, r1)
-    if max(exact1, exact2) < -ROUNDING_DEG:
-        return max(exact1, exact2)
-    width = r1[0] - r0[0]
-    lf = geo[1] / DEG  # F's speed: the humerus direction moves sin(alpha) per radian
-    if top >= POLE_DEG:
-        return max(exact1, exact2)
-    la = lf / math.cos(top * DEG)
-    if la * width >= 180.0:
-        return max(exact1, exact2)
-    # R's speed: -cos(alpha) + A' sin F (the arm turns about the shoulder-wrist axis)
-    lr = abs(geo[0]) / DEG + la * math.sin(top * DEG)
-    raw[0], raw[1], raw[2], raw[3] = r0[6], r0[7], r1[6], r1[7]
-    first = min(exact1, _reading_bound(P, use_r, r0[1], r0[3], r0[4], r1[1], r1[3], r1[4],
-                                       raw, lf, la, lr, width, open_cut))
-    raw[0], raw[1], raw[2], raw[3] = r0[8], r0[9], r1[8], r1[9]
-    return max(first, min(exact2, _reading_bound(P, use_r, r0[2], _f2(r0[3]), r0[5], r1[2],
-                                                 _f2(r1[3]), r1[5], raw, lf, la, lr, width,
-                                                 open_cut)))
+    first = _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi, open_cut)
+    if first >= -ROUNDING_DEG:
+        return first
+    return max(first, _reading_slack(P, use_r, a_lo + 180.0, a_hi + 180.0, 180.0 - f_hi,
+                                     180.0 - f_lo, r_lo + 180.0, r_hi + 180.0, open_cut))
 
 
 @njit(nogil=True, cache=True)
@@ -453,7 +354,7 @@ def direction_bound(P, geo, x, y, z):
     """(True, bound) when no pose on the fibre of (x, y, z) (`inverse.fibre_geometry`'s
     `geo`) is within the abduction, flexion and rotation limits: bound (< 0, degrees) is an
     upper bound of their slack on the whole fibre, but where readings of A past the 180° end
-    of the abduction range decided (`_beyond_abduction`: their slack tends to -0, and they
+    of the abduction range decided (`_piece_slack`: their slack tends to -0, and they
     count as -2 ROUNDING_DEG). (False, psi) when no proof was found:
     psi (radians) is where a pose within the limits was sampled, for the walk to start
     near it, or -1.0 (a pole, or BOUND_EVALS samples)."""
@@ -481,13 +382,12 @@ def direction_bound(P, geo, x, y, z):
     evals = n
     best = -1e300
     mid = np.empty(ROW)
-    raw = np.empty(4)
     circ = np.empty(CIRCLE)
     _circle(P, geo, wx, wy, wz, use_r, circ)
     while top > 0:
         top -= 1
         r0, r1 = stack[2 * top], stack[2 * top + 1]
-        bound = _interval_bound(P, geo, circ, use_r, r0, r1, raw, open_cut)
+        bound = _exact_bound(P, circ, use_r, r0, r1, open_cut)
         if bound < -ROUNDING_DEG:
             best = max(best, bound)
             continue
