@@ -110,7 +110,7 @@ def _turned(angle):
     return angle - 180.0 if angle > 0.0 else angle + 180.0
 
 
-@njit(nogil=True, cache=True, inline="always")
+@njit(nogil=True, cache=True)
 def _sample(P, geo, wx, wy, wz, psi, use_r, row):
     """The pose at psi into row (ROW); returns its best joint slack over both readings.
     (wx, wy, wz): the wrist relative to the shoulder."""
@@ -329,7 +329,9 @@ def _exact_bound(P, circ, use_r, r0, r1, open_cut):
     """Upper bounds (degrees) of the joint slack of both Euler readings over the interval
     between samples r0, r1, from the exact ranges of F, A and (use_r) R there: F from u_y's
     extremes, A and R unwrapped through their turning points (`_unwrap`); 1e300 near a
-    pole. Also the largest |F| there."""
+    pole. Each of the helpers appears once in the compiled code (a loop over the readings
+    and the angles, not two calls): inlined twice, they doubled the first start's compile
+    time (docs/cohorts.md)."""
     psi0, width = r0[0], r1[0] - r0[0]
     f_lo, f_hi = min(r0[3], r1[3]), max(r0[3], r1[3])
     if _after(circ[1], psi0) <= width:
@@ -338,15 +340,23 @@ def _exact_bound(P, circ, use_r, r0, r1, open_cut):
         f_lo = circ[2]
     if max(abs(f_lo), abs(f_hi)) >= POLE_DEG:
         return 1e300
-    a_lo, a_hi = _unwrap(circ, 4, psi0, width, r0[1], r1[1])
-    r_lo = r_hi = 0.0
-    if use_r:
-        r_lo, r_hi = _unwrap(circ, 10, psi0, width, r0[4], r1[4])
-    first = _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi, open_cut)
-    if first >= -ROUNDING_DEG:
-        return first
-    return max(first, _reading_slack(P, use_r, a_lo + 180.0, a_hi + 180.0, 180.0 - f_hi,
-                                     180.0 - f_lo, r_lo + 180.0, r_hi + 180.0, open_cut))
+    a_lo = a_hi = r_lo = r_hi = 0.0
+    for k in range(2 if use_r else 1):  # A, then R
+        lo, hi = _unwrap(circ, 4 + 6 * k, psi0, width, r0[1 + 3 * k], r1[1 + 3 * k])
+        if k == 0:
+            a_lo, a_hi = lo, hi
+        else:
+            r_lo, r_hi = lo, hi
+    best = -1e300
+    for k in range(2):  # the second reading: A and R half a turn on, F = 180° - F
+        turn = 180.0 * k
+        best = max(best, _reading_slack(P, use_r, a_lo + turn, a_hi + turn,
+                                        f_lo if k == 0 else 180.0 - f_hi,
+                                        f_hi if k == 0 else 180.0 - f_lo,
+                                        r_lo + turn, r_hi + turn, open_cut))
+        if best >= -ROUNDING_DEG:
+            break
+    return best
 
 
 @njit(nogil=True, cache=True)
