@@ -50,8 +50,9 @@ from .params import DEG, P_AM, P_AMAX, P_DF, P_DH, P_DSG, P_EM
 
 BOUND_SAMPLES = 4
 """Samples of the first pass around the circle (every 90°); finer passes only where the
-bound needs them. With the exact ranges, 2, 3 and 4 took the same time on six cohort rows'
-exact tests, and all three 20-40 % less than 8 (docs/cohorts.md)."""
+bound needs them. With the exact ranges of A and F, 4 took 3.9 µs a proved point of a
+cohort row against 4.6 µs with 8; with the whole proof exact, 2, 3 and 4 took the same time
+on six cohort rows' exact tests (docs/cohorts.md)."""
 
 BOUND_DEPTH = 11
 """How often an interval may be halved (to 90°/2048 ≈ 0.04°): the proof then decides all
@@ -326,8 +327,9 @@ def _reading_slack(P, use_r, a_lo, a_hi, f_lo, f_hi, r_lo, r_hi, open_cut):
 
 @njit(nogil=True, cache=True, inline="always")
 def _exact_bound(P, circ, use_r, r0, r1, open_cut):
-    """Upper bounds (degrees) of the joint slack of both Euler readings over the interval
-    between samples r0, r1, from the exact ranges of F, A and (use_r) R there: F from u_y's
+    """Upper bound (degrees) of the joint slack over the interval between samples r0, r1,
+    the larger of the two Euler readings' (the second is not bounded once the first cannot
+    prove the interval), from the exact ranges of F, A and (use_r) R there: F from u_y's
     extremes, A and R unwrapped through their turning points (`_unwrap`); 1e300 near a
     pole. Each of the helpers appears once in the compiled code (a loop over the readings
     and the angles, not two calls): inlined twice, they doubled the first start's compile

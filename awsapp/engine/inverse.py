@@ -270,8 +270,9 @@ def inside_body(P, x, y, z):
     """How deep (cm, < 0) the wrist point lies inside the trunk, neck or head, or 0.0
     outside them or without the body test. Inside, every pose's forearm ends in the body:
     each clearance is a minimum over its segment, so it is at most the point's own, and
-    every pose's margin is below zero (a third of a cohort row's unreached points that the
-    proof leaves, docs/cohorts.md). BODY_ROUNDING_CM keeps the surface to the full test."""
+    every pose's margin is below zero (two thirds of the unreached points that the proof
+    left to the walk on three cohort rows, docs/cohorts.md). BODY_ROUNDING_CM keeps the
+    surface to the full test."""
     if P[P_BODY] == 0.0:
         return 0.0
     c = body_clearance(P, x, y, z, x, y, z)
@@ -305,8 +306,9 @@ def reach_margin_from(P, x, y, z, start_psi, start_r, r_first=False):
     and the proof. Where the proof meets a pose within the joint limits, that pose is
     tried next: clear of the body, it reaches (a reaching pose is an answer wherever it
     lies on the fibre; the scans' samples might have missed a narrow window, so this can
-    only add reached points, and on the 778 000 points of the session-12 check, cohort
-    rows and rows with abduction 180°, no answer changed).
+    only add reached points: none of the 778 000 recorded points of the session-12 check,
+    cohort rows and rows with abduction 180°, changed, but two of 30 cohort rows' volumes
+    moved, +0.5 % and +0.02 %, hence ENGINE_VERSION 8).
 
     The scans visit their samples outwards from start_psi and start_r, both ways: the same
     samples in another order, so the answer is the same (but for a tie of two samples'
