@@ -40,10 +40,19 @@ _CHILD_CORNERS = np.array([[(ci + i) * 9 + (cj + j) * 3 + ck + k for i, j, k in 
                            for ci, cj, ck in _CORNERS])
 
 
+CHUNK_MOST, CHUNK_LEAST, CHUNKS = 4096, 512, 8
+
+
 def _reachable(runner, test, pts, span):
-    """Reachability (uint8) of many points, in chunks on the runner's threads."""
+    """Reachability (uint8) of many points, in chunks on the runner's threads.
+
+    A call is cut into at least CHUNKS chunks (of CHUNK_LEAST points or more, CHUNK_MOST at
+    most): the threads take chunks as they finish, so a last, smaller chunk no longer
+    leaves one core idle (the shoulder complex's precise volume: 4 930 points in one chunk
+    of 4 096 and one of 834 ran 65 ms on two cores for 83 ms of work).
+    """
     out = np.zeros(len(pts), dtype=np.uint8)
-    step = 4096
+    step = min(CHUNK_MOST, max(CHUNK_LEAST, -(-len(pts) // CHUNKS)))
     parts = [(i, min(len(pts), i + step)) for i in range(0, len(pts), step)]
 
     def work(part):

@@ -52,6 +52,7 @@ PROBES = 4  # spread samples tried on each band before the walk
 MAX_BANDS = 8  # bands of φ per sign hypothesis (one or two in practice)
 MAX_SAMPLES = 2048  # the walk's samples along one band (36 far from gimbal lock)
 HOPELESS_CM = 12.0  # a best sample this far outside cannot be lifted to >= 0 by refining
+STOP_SLOPES = 2.0  # a bracket cannot hold a zero where this many secant slopes fall short
 
 G_COUNT, G_SHIFT, G_PAIRS = 0, 1, 2  # layout of the girdle table
 
@@ -92,14 +93,37 @@ def _circles_from(P, x, y, z, sx, sy, sz, sp, cp):
 @njit(nogil=True, cache=True)
 def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
     """Margin (cm) and lock cosine at parameter τ on the band [pa, pb] of one sign
-    hypothesis."""
+    hypothesis.
+
+    The humerus direction u = (sin φ cos β, sin φ sin β, −cos φ) at β = β0 ± acos(c) comes
+    from the angle sum's cosine and sine, cos β0 = n_x / m and sin β0 = n_y / m (`_circles`'
+    notation): no atan2 and acos, no cos and sin of β, sin φ and cos φ once, and sin τ's
+    sign from τ, eight of the fourteen trigonometric calls a sample made before
+    `pose_margin` (the same numbers but for rounding; the same answers on 90 000 points of
+    the precise volume, session 13 in docs/cohorts.md).
+    """
     phi = pa + (pb - pa) * 0.5 * (1.0 - math.cos(tau))
-    _, sx, sy, sz, b0, cosb = _circles(P, x, y, z, ude, urp, sign, phi)
-    half = math.acos(cosb)
-    beta = b0 + half if math.sin(tau) >= 0.0 else b0 - half
-    sp = math.sin(phi * DEG)
-    ux, uy, uz = sp * math.cos(beta), sp * math.sin(beta), -math.cos(phi * DEG)
-    return pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, sign, HOPELESS_CM)
+    sp, cp = math.sin(phi * DEG), math.cos(phi * DEG)
+    sx, sy, sz = girdle_shoulder(P, sign * phi, ude, urp)
+    dh, df = P[P_DH], P[P_DF]
+    cx, cy, cz = x - sx, y - sy, z - sz
+    rho = max(math.sqrt(cx * cx + cy * cy + cz * cz), 1e-300)
+    cos_al = (dh * dh + rho * rho - df * df) / (2.0 * dh * rho)
+    nx, ny, nz = cx / rho, cy / rho, cz / rho
+    m = math.sqrt(nx * nx + ny * ny)
+    ms = m * sp
+    k = cos_al + cp * nz
+    cosb = k / ms if ms > 1e-12 else (1.0 if k >= 0.0 else -1.0)
+    cosb = min(1.0, max(-1.0, cosb)) if rho >= 1e-9 else 0.0  # as `_circles_from`
+    # sin τ >= 0 on [0, π] of the τ in use (the walk's [0, 2π), the golden brackets'
+    # (-π, 2π]): fl(π) lies below π, so sin(fl(π)) > 0 and the next float's sin < 0
+    sinb = math.sqrt(1.0 - cosb * cosb)
+    if not 0.0 <= tau <= math.pi:
+        sinb = -sinb
+    c0, s0 = (nx / m, ny / m) if m > 0.0 else (1.0, 0.0)  # atan2(0, 0) = 0
+    ux = sp * (c0 * cosb - s0 * sinb)
+    uy = sp * (s0 * cosb + c0 * sinb)
+    return pose_margin(P, x, y, z, sx, sy, sz, ux, uy, -cp, sign, HOPELESS_CM)
 
 
 @njit(nogil=True, cache=True)
@@ -126,9 +150,33 @@ def _root(P, x, y, z, ude, urp, sign, lo, dlo, hi, dhi):
     return lo if dlo >= 0.0 else hi
 
 
+@njit(nogil=True, cache=True, inline="always")
+def _steeper(slope, lo, g_lo, c, gc, d, gd, hi, g_hi):
+    """The steepest of slope and the secants between a golden bracket's four known points."""
+    return max(max(slope, abs(gc - g_lo) / (c - lo)),
+               max(abs(gd - gc) / (d - c), abs(g_hi - gd) / (hi - d)))
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _cannot_reach(best, slope, width):
+    """True when a bracket whose best known value is best cannot hold a zero: a function
+    that rises no faster than STOP_SLOPES times the steepest secant met in it (slope)
+    stays below zero over its width. Both golden-section searches stop there; a narrower
+    peak than the secants show is what they give up."""
+    return best + STOP_SLOPES * slope * width < 0.0
+
+
 @njit(nogil=True, cache=True)
-def _golden_max_d(P, x, y, z, ude, urp, sign, lo, hi):
-    """Largest D on [lo, hi] by golden-section search: (where, value)."""
+def _golden_max_d(P, x, y, z, ude, urp, sign, lo, d_lo, mid, d_mid, hi, d_hi):
+    """Largest D on [lo, hi] by golden-section search from the sampled local maximum d_mid
+    at mid between its neighbours: (where, value). Stops at D >= 0, or once the bracket
+    cannot hold a zero (`_cannot_reach`; D is smooth): most sampled maxima within 0.1 of
+    zero lie well below it, and a shoulder-complex point in reach paid 32 evaluations of D
+    for each of them.
+    """
+    slope = max((d_mid - d_lo) / (mid - lo), (d_mid - d_hi) / (hi - mid))
+    if _cannot_reach(d_mid, slope, hi - lo):
+        return mid, d_mid
     invphi = 0.6180339887498949
     c = hi - invphi * (hi - lo)
     d = lo + invphi * (hi - lo)
@@ -137,12 +185,15 @@ def _golden_max_d(P, x, y, z, ude, urp, sign, lo, hi):
     for _ in range(30):
         if max(fc, fd) >= 0.0:
             break
+        slope = _steeper(slope, lo, d_lo, c, fc, d, fd, hi, d_hi)
+        if _cannot_reach(max(max(fc, fd), max(d_lo, d_hi)), slope, hi - lo):
+            break
         if fc > fd:
-            hi, d, fd = d, c, fc
+            hi, d_hi, d, fd = d, fd, c, fc
             c = hi - invphi * (hi - lo)
             fc = _circles(P, x, y, z, ude, urp, sign, c)[0]
         else:
-            lo, c, fc = c, d, fd
+            lo, d_lo, c, fc = c, fc, d, fd
             d = lo + invphi * (hi - lo)
             fd = _circles(P, x, y, z, ude, urp, sign, d)[0]
     return (c, fc) if fc > fd else (d, fd)
@@ -188,7 +239,8 @@ def _bands(P, x, y, z, ude, urp, sign, out, samples):
         dlo, dhi = ds[i], ds[i + 1]
         if dlo < 0.0 and dhi < 0.0 and i > 0 and dlo > -0.1 and dlo >= ds[i - 1] \
                 and dlo >= dhi:
-            peak, dpeak = _golden_max_d(P, x, y, z, ude, urp, sign, lo - step, hi)
+            peak, dpeak = _golden_max_d(P, x, y, z, ude, urp, sign, lo - step, ds[i - 1],
+                                        lo, dlo, hi, dhi)
             if dpeak >= 0.0 and count < MAX_BANDS:
                 a = _root(P, x, y, z, ude, urp, sign, lo - step, ds[i - 1], peak, dpeak)
                 b = _root(P, x, y, z, ude, urp, sign, peak, dpeak, hi, dhi)
@@ -208,8 +260,15 @@ def _bands(P, x, y, z, ude, urp, sign, out, samples):
 
 
 @njit(nogil=True, cache=True)
-def _golden_band(P, x, y, z, ude, urp, sign, pa, pb, lo, hi):
-    """Largest margin on [lo, hi] of a band by golden-section search (stops at >= 0)."""
+def _golden_band(P, x, y, z, ude, urp, sign, pa, pb, lo, g_lo, mid, g_mid, hi, g_hi):
+    """Largest margin on [lo, hi] of a band by golden-section search, from the walk's local
+    maximum g_mid at mid between its neighbours. Stops at >= 0, or once the bracket cannot
+    hold a zero (`_cannot_reach`): on the precise volume's 90 000 points half of the
+    refinements' samples, the same answers (session 13 in docs/cohorts.md).
+    """
+    slope = max((g_mid - g_lo) / (mid - lo), (g_mid - g_hi) / (hi - mid))
+    if _cannot_reach(g_mid, slope, hi - lo):
+        return g_mid
     invphi = 0.6180339887498949
     c = hi - invphi * (hi - lo)
     d = lo + invphi * (hi - lo)
@@ -218,12 +277,15 @@ def _golden_band(P, x, y, z, ude, urp, sign, pa, pb, lo, hi):
     for _ in range(GOLDEN_STEPS):
         if max(gc, gd) >= 0.0:
             break
+        slope = _steeper(slope, lo, g_lo, c, gc, d, gd, hi, g_hi)
+        if _cannot_reach(max(max(gc, gd), max(g_lo, g_hi)), slope, hi - lo):
+            break
         if gc > gd:
-            hi, d, gd = d, c, gc
+            hi, g_hi, d, gd = d, gd, c, gc
             c = hi - invphi * (hi - lo)
             gc = _on_band(P, x, y, z, ude, urp, sign, pa, pb, c)[0]
         else:
-            lo, c, gc = c, d, gd
+            lo, g_lo, c, gc = c, gc, d, gd
             d = lo + invphi * (hi - lo)
             gd = _on_band(P, x, y, z, ude, urp, sign, pa, pb, d)[0]
     return max(gc, gd)
@@ -260,7 +322,8 @@ def _band_margin(P, x, y, z, ude, urp, sign, pa, pb):
         if g < -HOPELESS_CM or g < before or g < gs[i + 1]:
             continue
         lo = taus[i - 1] if i > 0 else taus[n - 1] - two_pi
-        best = max(best, _golden_band(P, x, y, z, ude, urp, sign, pa, pb, lo, taus[i + 1]))
+        best = max(best, _golden_band(P, x, y, z, ude, urp, sign, pa, pb, lo, before,
+                                      taus[i], g, taus[i + 1], gs[i + 1]))
         if best >= 0.0:
             return best
     return best

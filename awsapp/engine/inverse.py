@@ -70,6 +70,14 @@ def _norm180(a):
 
 
 @njit(nogil=True, cache=True, inline="always")
+def _opposite(t, y, x):
+    """atan2(-y, -x) in degrees from t = atan2(y, x) in degrees: t -+ 180."""
+    if y == 0.0:
+        return math.atan2(-y, -x) / DEG  # the sign of zero picks +-180
+    return t - 180.0 if t > 0.0 else t + 180.0
+
+
+@njit(nogil=True, cache=True, inline="always")
 def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e, fsign):
     """Best limit slack (degrees) over the two Euler decompositions of the humeral frame Q.
 
@@ -80,12 +88,14 @@ def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e, fsign):
     best = -1e9
     if P[P_ORDER] == ORDER_RR_RA_RF:  # Q = Rz(R) Ry(A) Rx(F)
         a1 = -math.asin(min(1.0, max(-1.0, q20))) / DEG
+        f1 = math.atan2(q21, q22) / DEG
+        r1 = math.atan2(q10, q00) / DEG
         for sign in (1.0, -1.0):
             a = a1 if sign > 0 else 180.0 - a1
             if a > 180.0:
                 a -= 360.0
-            f = math.atan2(sign * q21, sign * q22) / DEG
-            r = math.atan2(sign * q10, sign * q00) / DEG
+            f = f1 if sign > 0 else _opposite(f1, q21, q22)
+            r = r1 if sign > 0 else _opposite(r1, q10, q00)
             s = _angle_slack(P, a, f, r, e)
             if fsign != 0.0:
                 s = min(s, fsign * f)
@@ -93,12 +103,14 @@ def _euler_slack(P, q00, q01, q02, q10, q11, q12, q20, q21, q22, e, fsign):
                 best = s
     else:  # Q = Ry(A) Rx(F) Rz(R)
         f1 = -math.asin(min(1.0, max(-1.0, q12))) / DEG
+        a1 = math.atan2(q02, q22) / DEG
+        r1 = math.atan2(q10, q11) / DEG
         for sign in (1.0, -1.0):
             f = f1 if sign > 0 else 180.0 - f1
             if f > 180.0:
                 f -= 360.0
-            a = math.atan2(sign * q02, sign * q22) / DEG
-            r = math.atan2(sign * q10, sign * q11) / DEG
+            a = a1 if sign > 0 else _opposite(a1, q02, q22)
+            r = r1 if sign > 0 else _opposite(r1, q10, q11)
             s = _angle_slack(P, a, f, r, e)
             if fsign != 0.0:
                 s = min(s, fsign * f)
@@ -180,11 +192,12 @@ def pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, fsign, hopeless):
     e1 = math.asin(sin_e) / DEG
     best = -1e9
     lock = 0.0
+    cos_e = math.sqrt(max(0.0, 1.0 - sin_e * sin_e))  # cos e1; cos(-180° - e1) = -cos e1
     for branch in range(2):
         e = e1 if branch == 0 else -180.0 - e1
         if branch == 1 and P[P_EM] >= -90.0:
             break
-        ce = math.cos(e * DEG)
+        ce = cos_e if branch == 0 else -cos_e
         if abs(ce) < 1e-9:
             ce = 1e-9
         # humeral frame columns: Q ez = -u, Q ey = (w + sinE u) / cosE, Q ex = ey x ez
