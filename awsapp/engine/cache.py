@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-ENGINE_VERSION = "8"
+ENGINE_VERSION = "9"
 """Bump whenever a change alters computed numbers, so old cache entries are not used."""
 
 _MEMORY_ENTRIES = 64

@@ -52,7 +52,7 @@ PROBES = 4  # spread samples tried on each band before the walk
 MAX_BANDS = 8  # bands of φ per sign hypothesis (one or two in practice)
 MAX_SAMPLES = 2048  # the walk's samples along one band (36 far from gimbal lock)
 HOPELESS_CM = 12.0  # a best sample this far outside cannot be lifted to >= 0 by refining
-STOP_SLOPES = 2.0  # a bracket cannot hold a zero where this many secant slopes fall short
+STOP_SLOPES = 4.0  # a bracket cannot hold a zero where this many secant slopes fall short
 
 G_COUNT, G_SHIFT, G_PAIRS = 0, 1, 2  # layout of the girdle table
 
