@@ -24,8 +24,9 @@ hypothesis and its roots are found by regula falsi, giving bands
 folds at the band's ends are passed at finite speed. The walk takes smaller steps where
 the humeral frame nears gimbal lock (the Euler angles turn fast there), and the best
 samples are refined by golden-section search, as `inverse.reach_margin` does for a fixed
-shoulder. With the shoulder held at rest the same walk decides random points exactly as
-`inverse.reach_margin` does, which is how it was checked beyond the brute-force fixture.
+shoulder, until the bracket cannot hold a zero (`_cannot_reach`). With the shoulder held at
+rest the same walk decides random points exactly as `inverse.reach_margin` does, which is
+how it was checked beyond the brute-force fixture.
 
 The margin is in cm (>= 0: reachable), so continuum.py's corner classification and
 stratified Monte Carlo use it unchanged. `girdle_table` packs the share pairs: one pair for
@@ -90,17 +91,16 @@ def _circles_from(P, x, y, z, sx, sy, sz, sp, cp):
     return ms - abs(k), sx, sy, sz, math.atan2(ny, nx), min(1.0, max(-1.0, cosb))
 
 
-@njit(nogil=True, cache=True)
-def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
-    """Margin (cm) and lock cosine at parameter τ on the band [pa, pb] of one sign
-    hypothesis.
+@njit(nogil=True, cache=True, inline="always")
+def _band_pose(P, x, y, z, ude, urp, sign, pa, pb, tau):
+    """The shoulder S and humerus direction u at parameter τ on the band [pa, pb] of one sign
+    hypothesis: (sx, sy, sz, ux, uy, uz).
 
-    The humerus direction u = (sin φ cos β, sin φ sin β, −cos φ) at β = β0 ± acos(c) comes
-    from the angle sum's cosine and sine, cos β0 = n_x / m and sin β0 = n_y / m (`_circles`'
-    notation): no atan2 and acos, no cos and sin of β, sin φ and cos φ once, and sin τ's
-    sign from τ, eight of the fourteen trigonometric calls a sample made before
-    `pose_margin` (the same numbers but for rounding; the same answers on 90 000 points of
-    the precise volume, session 13 in docs/cohorts.md).
+    u = (sin φ cos β, sin φ sin β, −cos φ) at β = β0 ± acos(c) comes from the angle sum's
+    cosine and sine, cos β0 = n_x / m and sin β0 = n_y / m (`_circles`' notation): no atan2
+    and acos, no cos and sin of β, sin φ and cos φ once, and the sign of sin τ read from τ,
+    eight of the fourteen trigonometric calls a sample made (the same pose but for
+    rounding, tests/test_engine_band_sample.py; session 13 in docs/cohorts.md).
     """
     phi = pa + (pb - pa) * 0.5 * (1.0 - math.cos(tau))
     sp, cp = math.sin(phi * DEG), math.cos(phi * DEG)
@@ -121,9 +121,15 @@ def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
     if not 0.0 <= tau <= math.pi:
         sinb = -sinb
     c0, s0 = (nx / m, ny / m) if m > 0.0 else (1.0, 0.0)  # atan2(0, 0) = 0
-    ux = sp * (c0 * cosb - s0 * sinb)
-    uy = sp * (s0 * cosb + c0 * sinb)
-    return pose_margin(P, x, y, z, sx, sy, sz, ux, uy, -cp, sign, HOPELESS_CM)
+    return sx, sy, sz, sp * (c0 * cosb - s0 * sinb), sp * (s0 * cosb + c0 * sinb), -cp
+
+
+@njit(nogil=True, cache=True)
+def _on_band(P, x, y, z, ude, urp, sign, pa, pb, tau):
+    """Margin (cm) and lock cosine at parameter τ on the band [pa, pb] of one sign
+    hypothesis (the pose of `_band_pose`)."""
+    sx, sy, sz, ux, uy, uz = _band_pose(P, x, y, z, ude, urp, sign, pa, pb, tau)
+    return pose_margin(P, x, y, z, sx, sy, sz, ux, uy, uz, sign, HOPELESS_CM)
 
 
 @njit(nogil=True, cache=True)
