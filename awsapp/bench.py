@@ -25,6 +25,7 @@ import numpy as np
 from awsapp.engine import params
 from awsapp.engine.inputs import ArmInputs, parse_sheet
 from awsapp.engine.limits import flexion_range, rotation_range
+from awsapp.engine.problem import grid_geometry, parameter_vector, pose_domain
 from awsapp.engine.settings import (
     PAPER_SETTINGS,
     PRECISE_SETTINGS,
@@ -33,7 +34,6 @@ from awsapp.engine.settings import (
     Settings,
 )
 from awsapp.engine.training import training_gains
-from awsapp.engine.volume import grid_geometry, parameter_vector, pose_domain
 from awsapp.engine.workspace import compute
 from awsapp.records.demo import HEALTHY, TABLE_1
 

@@ -1,5 +1,5 @@
 """docs/architecture.md matches the code: every module it names exists, and the window's
-modules it describes stay small (issue 25: MainWindow < 500 lines, no gui module > 500)."""
+modules stay small (issue 25: MainWindow < 500 lines, no module > 500)."""
 
 from __future__ import annotations
 
@@ -17,8 +17,9 @@ def test_every_module_the_architecture_names_exists():
     assert missing == []
 
 
-def test_the_window_and_every_gui_module_stay_under_500_lines():
-    sizes = {p.name: len(p.read_text().splitlines()) for p in (ROOT / "awsapp" / "gui").glob(
-        "*.py")}
-    assert sizes["main_window.py"] < 500
+def test_the_window_and_every_module_stay_under_500_lines():
+    """Issue 25 set it for the window's modules; every module of the package keeps it."""
+    sizes = {str(p.relative_to(ROOT)): len(p.read_text().splitlines())
+             for p in (ROOT / "awsapp").rglob("*.py")}
+    assert len(sizes) > 80 and sizes["awsapp/gui/main_window.py"] < 500
     assert {name: n for name, n in sizes.items() if n > 500} == {}

@@ -5,14 +5,16 @@ opened twice is one patient, the trash gives patients back, and print jobs leave
 from __future__ import annotations
 
 import os
+import sqlite3
 import subprocess
 import sys
 from contextlib import contextmanager
 
+import pytest
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtWidgets import QMessageBox
 
-from awsapp.gui import questions, report_job
+from awsapp.gui import i18n, questions, report_job
 from awsapp.records import aws_file
 from awsapp.records.database import Database
 from awsapp.records.demo import demo_patient
@@ -56,6 +58,28 @@ def test_a_failing_save_keeps_the_edits_warns_and_retries(qtbot, db_window, db, 
     qtbot.waitUntil(lambda: not w.save_warning.isVisible(), timeout=5000)
     assert not w.windowTitle().startswith("NOT SAVED")
     assert [s.name for s in db.list_patients()] == ["Ana Novak"]
+
+
+def test_a_failed_save_says_why_in_the_windows_language(qtbot, db, monkeypatch):
+    """sqlite's "disk is full", through the database's own wrapper (reported_as), shown in
+    Slovenian in the status bar and in the question on closing; English elsewhere."""
+    def full_disk():
+        raise sqlite3.OperationalError("database or disk is full")
+
+    i18n.install("sl")
+    try:
+        w = make_window(qtbot, Patient(height_cm=180.0, side="left"), db=db)
+        monkeypatch.setattr(db, "_transaction", full_disk)
+        with pytest.raises(DatabaseError) as raised:
+            db.save_patient(Patient(name="X", height_cm=180.0, side="left"))
+        assert str(raised.value) == "The patient could not be saved: the disk is full."
+        _type_name(qtbot, w, "Ana Novak")
+        assert w.save_warning.text() == "Ni shranjeno: disk je poln (poskušam znova)"
+        asked = _answers(monkeypatch, "unsaved_edits", "discard")
+        w.close()
+        assert asked == [("disk je poln", False)] and not w.isVisible()
+    finally:
+        i18n.install("en")
 
 
 def test_close_asks_while_a_save_fails_and_cancel_keeps_the_window(qtbot, db, monkeypatch):

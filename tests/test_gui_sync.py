@@ -5,6 +5,7 @@ on both sides is settled by choosing its header and visits; the sheet shows what
 from __future__ import annotations
 
 import datetime as dt
+import sqlite3
 
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtWidgets import QDialog, QLabel, QPushButton
@@ -17,6 +18,7 @@ from awsapp.gui.tasks import Lane
 from awsapp.gui.trash import DeletedPatientsDialog
 from awsapp.records.database import Database
 from awsapp.records.patient import Patient, Visit
+from awsapp.records.sqlite_driver import sqlite_reason
 from awsapp.records.store import DatabaseError
 from awsapp.records.sync import conflicts, resolve_conflict, server_key, sync
 from tests.gui_support import close_window, focus, make_window
@@ -231,6 +233,14 @@ def _locked(_patient_id):
     raise error
 
 
+def _busy(_patient_id):
+    """sqlite's own "database is locked", in the database's words (a Reason the window
+    translates)."""
+    error = DatabaseError("The patient could not be looked up.")
+    error.reason = sqlite_reason(sqlite3.OperationalError("database is locked"), 5000)
+    raise error
+
+
 def test_a_patient_the_database_cannot_check_opens_read_only_until_it_can(qtbot, tmp_path,
                                                                          monkeypatch):
     """A database that cannot say whether the patient is a conflict copy leaves the sheet
@@ -260,12 +270,13 @@ def test_a_patient_the_database_cannot_check_opens_read_only_until_it_can(qtbot,
         assert w.read_only_hint_action.isVisible() and not w.unchecked_hint_action.isVisible()
         assert w.table.visits[0].edits["flexion"].isReadOnly()
 
-        monkeypatch.setattr(a, "conflict_copy_of", _locked)
+        monkeypatch.setattr(a, "conflict_copy_of", _busy)
         w.load_patient(a.load_patient(own))
         assert w.unchecked_hint_action.isVisible() and w.editor.read_only is not None
         w.set_language("sl")  # the line in the new language, asked again
-        assert w.unchecked_hint.findChild(QLabel, "unchecked_hint_text").text().startswith(
-            "Ni bilo mogoče preveriti")
+        line = w.unchecked_hint.findChild(QLabel, "unchecked_hint_text").text()
+        assert line.startswith("Ni bilo mogoče preveriti")
+        assert "(bazo zaseda drug program (poskušano 5 s))" in line  # the reason too
         qtbot.waitUntil(w.unchecked_hint.isVisible, timeout=5000)
         w.set_language("en")
         monkeypatch.undo()

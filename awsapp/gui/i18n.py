@@ -135,6 +135,17 @@ def translate_message(template: str, params: dict, context: str = "InputError") 
     return QCoreApplication.translate(context, template).format(**shown)
 
 
+def reason_text(reason: str | None) -> str:
+    """Why the database failed, in the interface language where the records layer kept its
+    template (`records.store.Reason`, context "DatabaseReason"); other reasons (the
+    system's own words) as they are."""
+    from awsapp.records.store import Reason
+
+    if isinstance(reason, Reason):
+        return translate_message(reason.template, reason.params, "DatabaseReason")
+    return reason or ""
+
+
 def field_messages(error) -> dict[str, str]:
     """InputError -> field -> message in the interface language (the English message where
     the engine gave no template)."""

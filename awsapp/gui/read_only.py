@@ -25,6 +25,7 @@ from PySide6.QtWidgets import (
 from awsapp.records.patient import Patient
 from awsapp.records.store import DatabaseError
 
+from . import i18n
 from .fields import DateEdit
 from .toolbar_line import set_line_text, toolbar_line
 
@@ -47,7 +48,7 @@ class ReadOnlyCopy:
             return self.tr("Read-only for now: the program could not check whether this is "
                            "the clinic server's conflict copy of a patient ({0}); it tries "
                            "again by itself, and Check again does so now.").format(
-                self._copy_unknown)
+                i18n.reason_text(self._copy_unknown))
         self._recheck.stop()
         if self._copy_of is None:
             return None
@@ -66,7 +67,7 @@ class ReadOnlyCopy:
         if self._copy_unknown is not None:
             if asked:
                 self.statusBar().showMessage(self.tr("Still not checked: {0}").format(
-                    self._copy_unknown), 10000)
+                    i18n.reason_text(self._copy_unknown)), 10000)
         elif self.editor.read_only is None:
             self.statusBar().showMessage(self.tr("Checked: this patient is not a conflict "
                                                  "copy and can be edited"), 10000)
@@ -129,7 +130,8 @@ class ReadOnlyCopy:
         if self._copy_unknown is not None:
             set_line_text(self.unchecked_hint, self.tr(
                 "Could not check whether this is the clinic's conflict copy ({0}): "
-                "read-only until it can be checked; trying again.").format(self._copy_unknown))
+                "read-only until it can be checked; trying again.").format(
+                    i18n.reason_text(self._copy_unknown)))
         for part in (self.header, self.arm, self.table):
             for edit in part.findChildren(QLineEdit):
                 _read_only_cell(edit, read_only)

@@ -17,7 +17,7 @@ from awsapp.records.aws_file import PatientDataError
 from awsapp.records.session import SaveResult, SaveStatus
 from awsapp.records.store import DatabaseError
 
-from . import questions
+from . import i18n, questions
 from .patients import aws_filter
 
 SAVE_RETRY_MS = 10_000
@@ -34,7 +34,9 @@ class UnsavedGuard:
                 return True
             self._asking = True  # no retry and no other question meanwhile
             try:
-                answer = questions.unsaved_edits(self, result.message, self.session.conflict)
+                answer = questions.unsaved_edits(
+                    self, i18n.reason_text(self.session.reason) or result.message,
+                    self.session.conflict)
             finally:
                 self._asking = False
             if answer == "retry":
@@ -100,12 +102,13 @@ class UnsavedGuard:
             self._retry.stop()
             self.save_warning.setText(self.tr("Not saved: changed meanwhile elsewhere"))
         elif self.db is None:  # nothing to retry: Save as file… keeps the edits
-            self.save_warning.setText(self.tr("Not saved: {0}").format(self.session.reason))
+            self.save_warning.setText(self.tr("Not saved: {0}").format(
+                i18n.reason_text(self.session.reason)))
         else:
             if not self._retry.isActive():
                 self._retry.start()
             self.save_warning.setText(self.tr("Not saved: {0} (trying again)").format(
-                self.session.reason))
+                i18n.reason_text(self.session.reason)))
         self.save_warning.setToolTip(problem or "")
         self.save_warning.setVisible(problem is not None)
         self._show_title()

@@ -35,6 +35,8 @@ import psycopg
 from psycopg import errors, sql
 from psycopg.conninfo import conninfo_to_dict, make_conninfo
 
+from awsapp.engine.translatable import QT_TRANSLATE_NOOP
+
 from . import server_schema
 from .patient import Patient
 from .store import (
@@ -43,6 +45,7 @@ from .store import (
     PatientDeletedError,
     PatientStore,
     PatientSummary,
+    Reason,
     StaleRevisionError,
     UnknownPatientError,
     fold,
@@ -168,22 +171,27 @@ def _connect_reason(exc: psycopg.Error) -> str:
     return text.rsplit("failed: ", 1)[-1].removeprefix("FATAL: ")
 
 
-def _reason(exc: psycopg.Error) -> str:
+def _reason(exc: psycopg.Error) -> Reason:
     """What went wrong, in words a therapist can act on; the server's text when there are
     none."""
     diag = getattr(exc, "diag", None)
     text = _one_line((diag and diag.message_primary) or str(exc) or type(exc).__name__)
     if isinstance(exc, errors.InsufficientPrivilege):
-        return f"the server does not allow your role this ({text})"
-    if isinstance(exc, errors.DiskFull):
-        return "the server's disk is full"
-    if isinstance(exc, errors.ReadOnlySqlTransaction):
-        return f"the server is read-only ({text})"
-    if isinstance(exc, errors.QueryCanceled | errors.LockNotAvailable):
-        return f"the server did not answer in time ({text})"
-    if isinstance(exc, psycopg.OperationalError | psycopg.InterfaceError):
-        return f"the connection to the server was lost ({text})"
-    return f"the server reported an error ({text})"
+        template = QT_TRANSLATE_NOOP("DatabaseReason",
+                                     "the server does not allow your role this ({text})")
+    elif isinstance(exc, errors.DiskFull):
+        template = QT_TRANSLATE_NOOP("DatabaseReason", "the server's disk is full")
+    elif isinstance(exc, errors.ReadOnlySqlTransaction):
+        template = QT_TRANSLATE_NOOP("DatabaseReason", "the server is read-only ({text})")
+    elif isinstance(exc, errors.QueryCanceled | errors.LockNotAvailable):
+        template = QT_TRANSLATE_NOOP("DatabaseReason",
+                                     "the server did not answer in time ({text})")
+    elif isinstance(exc, psycopg.OperationalError | psycopg.InterfaceError):
+        template = QT_TRANSLATE_NOOP("DatabaseReason",
+                                     "the connection to the server was lost ({text})")
+    else:
+        template = QT_TRANSLATE_NOOP("DatabaseReason", "the server reported an error ({text})")
+    return Reason.of(template, text=text)
 
 
 class ServerDatabase(PatientStore):

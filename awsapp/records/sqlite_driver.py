@@ -8,33 +8,43 @@ import errno
 import sqlite3
 import threading
 
+from awsapp.engine.translatable import QT_TRANSLATE_NOOP, english_number
 
-def sqlite_reason(exc: sqlite3.Error, busy_timeout_ms: int) -> str:
+from .store import DISK_FULL, Reason
+
+
+def sqlite_reason(exc: sqlite3.Error, busy_timeout_ms: int) -> Reason:
     """What went wrong, in words a therapist can act on; sqlite's own text when there are
     none (the error name when sqlite gives one, else its message)."""
     name = getattr(exc, "sqlite_errorname", None) or ""
     text = str(exc)
     low = text.lower()
     if name.startswith("SQLITE_FULL") or "disk is full" in low:
-        return "the disk is full"
-    if name.startswith("SQLITE_READONLY") or "readonly database" in low:
-        return "the database file is read-only"
-    if name.startswith("SQLITE_BUSY") or low.startswith("database is locked"):
-        return f"another program holds the database (tried for {busy_timeout_ms / 1000:g} s)"
-    if name.startswith("SQLITE_IOERR") or "disk i/o error" in low:
-        return "the disk could not be read or written (disk I/O error)"
-    if name in ("SQLITE_CORRUPT", "SQLITE_NOTADB") or "malformed" in low:
-        return f"the database file is damaged ({text})"
-    if name.startswith("SQLITE_CANTOPEN") or "unable to open" in low:
-        return f"the database file cannot be reached; is its disk still there? ({text})"
-    return f"the database reported an error ({text})"
+        template = DISK_FULL
+    elif name.startswith("SQLITE_READONLY") or "readonly database" in low:
+        template = QT_TRANSLATE_NOOP("DatabaseReason", "the database file is read-only")
+    elif name.startswith("SQLITE_BUSY") or low.startswith("database is locked"):
+        template = QT_TRANSLATE_NOOP(
+            "DatabaseReason", "another program holds the database (tried for {seconds} s)")
+    elif name.startswith("SQLITE_IOERR") or "disk i/o error" in low:
+        template = QT_TRANSLATE_NOOP(
+            "DatabaseReason", "the disk could not be read or written (disk I/O error)")
+    elif name in ("SQLITE_CORRUPT", "SQLITE_NOTADB") or "malformed" in low:
+        template = QT_TRANSLATE_NOOP("DatabaseReason", "the database file is damaged ({text})")
+    elif name.startswith("SQLITE_CANTOPEN") or "unable to open" in low:
+        template = QT_TRANSLATE_NOOP(
+            "DatabaseReason",
+            "the database file cannot be reached; is its disk still there? ({text})")
+    else:
+        template = QT_TRANSLATE_NOOP("DatabaseReason", "the database reported an error ({text})")
+    return Reason.of(template, text=text, seconds=english_number(busy_timeout_ms / 1000))
 
 
-def os_reason(exc: OSError) -> str:
+def os_reason(exc: OSError) -> str | Reason:
     """A file error of the backups in words: the disk is full, or what the system said
-    about which file."""
+    about which file (in the system's words, untranslated)."""
     if exc.errno == errno.ENOSPC:
-        return "the disk is full"
+        return Reason.of(DISK_FULL)
     where = f" ({exc.filename})" if exc.filename else ""
     return f"{(exc.strerror or str(exc)).lower()}{where}"
 

@@ -10,8 +10,29 @@ import functools
 import unicodedata
 from dataclasses import dataclass
 
+from awsapp.engine.translatable import QT_TRANSLATE_NOOP
+
 from . import aws_file
 from .patient import Patient
+
+DISK_FULL = QT_TRANSLATE_NOOP("DatabaseReason", "the disk is full")
+
+
+class Reason(str):
+    """A reason in English that also keeps its template and values, so the window can show
+    it in the interface's language (`gui.i18n.reason_text`) while the command line, the
+    logs and every `str` use stay as they are. The templates are marked for translation in
+    context "DatabaseReason"."""
+
+    template: str
+    params: dict
+
+    @classmethod
+    def of(cls, template: str, **params) -> Reason:
+        """The template filled in (values it does not name are kept, unused)."""
+        reason = cls(template.format(**params))
+        reason.template, reason.params = template, params
+        return reason
 
 
 class DatabaseError(Exception):

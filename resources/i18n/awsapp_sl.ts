@@ -504,6 +504,61 @@
     </message>
 </context>
 <context>
+    <name>DatabaseReason</name>
+    <message>
+        <source>the disk is full</source>
+        <translation>disk je poln</translation>
+    </message>
+    <message>
+        <source>the database file is read-only</source>
+        <translation>datoteka baze je samo za branje</translation>
+    </message>
+    <message>
+        <source>another program holds the database (tried for {seconds} s)</source>
+        <translation>bazo zaseda drug program (poskušano {seconds} s)</translation>
+    </message>
+    <message>
+        <source>the disk could not be read or written (disk I/O error)</source>
+        <translation>diska ni bilo mogoče brati ali pisati (napaka V/I diska)</translation>
+    </message>
+    <message>
+        <source>the database file is damaged ({text})</source>
+        <translation>datoteka baze je poškodovana ({text})</translation>
+    </message>
+    <message>
+        <source>the database file cannot be reached; is its disk still there? ({text})</source>
+        <translation>datoteka baze ni dosegljiva; ali je njen disk še priključen? ({text})</translation>
+    </message>
+    <message>
+        <source>the database reported an error ({text})</source>
+        <translation>baza je javila napako ({text})</translation>
+    </message>
+    <message>
+        <source>the server does not allow your role this ({text})</source>
+        <translation>strežnik tega vaši vlogi ne dovoli ({text})</translation>
+    </message>
+    <message>
+        <source>the server&apos;s disk is full</source>
+        <translation>disk strežnika je poln</translation>
+    </message>
+    <message>
+        <source>the server is read-only ({text})</source>
+        <translation>strežnik je samo za branje ({text})</translation>
+    </message>
+    <message>
+        <source>the server did not answer in time ({text})</source>
+        <translation>strežnik ni odgovoril pravočasno ({text})</translation>
+    </message>
+    <message>
+        <source>the connection to the server was lost ({text})</source>
+        <translation>povezava s strežnikom je prekinjena ({text})</translation>
+    </message>
+    <message>
+        <source>the server reported an error ({text})</source>
+        <translation>strežnik je javil napako ({text})</translation>
+    </message>
+</context>
+<context>
     <name>DateEdit</name>
     <message>
         <source>d.m.yyyy</source>
