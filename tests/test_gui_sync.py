@@ -319,7 +319,11 @@ def test_a_conflict_copy_is_settled_not_deleted_and_the_trash_marks_one(qtbot, t
         assert trash.list.item(0).text().endswith("   (the clinic's version, in conflict)")
         resolve_conflict(a, a.load_patient(own).uuid, a.load_patient(own))
         trash._fill()  # settled: an old version in the trash, no longer in conflict
-        assert "in conflict" not in trash.list.item(0).text()
+        line = trash.list.item(0).text()
+        assert "in conflict" not in line
+        assert line.endswith("   (the clinic's version, kept when the conflict was settled; "
+                             "restored, it becomes a patient of its own)")
+        assert [s.settled_copy for s in a.list_deleted()] == [True]
     finally:
         a.close()
 

@@ -3,7 +3,8 @@
 A patient deleted in File ▸ Open (or with `awsapp delete ID`) is only marked deleted
 (`Database.delete_patient`); here it comes back with everything it held. A conflict copy
 not yet settled (moved there before Delete and `awsapp delete` refused one) is marked as
-in the patient list.
+in the patient list; a settled one (the server's version a sync kept when its conflict was
+settled) says what restoring it does.
 """
 
 from __future__ import annotations
@@ -59,7 +60,10 @@ class DeletedPatientsDialog(QDialog):
             when = s.deleted_at.astimezone().strftime("%d.%m.%Y %H:%M") if s.deleted_at else ""
             item = QListWidgetItem(self.tr("{name}   {number}   — deleted {when}").format(
                 name=s.name or self.tr("(no name)"), number=s.register_number, when=when)
-                + ("   " + conflict_mark() if s.conflict_copy else ""))
+                + ("   " + conflict_mark() if s.conflict_copy else "")
+                + ("   " + self.tr("(the clinic's version, kept when the conflict was settled; "
+                                   "restored, it becomes a patient of its own)")
+                   if s.settled_copy else ""))
             item.setData(Qt.ItemDataRole.UserRole, s.id)
             self.list.addItem(item)
         if self.list.count():

@@ -333,14 +333,15 @@ class Database(PatientStore):
                       " OR instr(aws_fold(p.register_number), ?) > 0)")
             params += [fold(search.strip())] * 2
         sql = f"""SELECT p.id, p.name, p.register_number, MAX(v.date) AS last, p.deleted_at,
-                         p.conflict_of IS NOT NULL
+                         p.conflict_of IS NOT NULL, p.settled_of IS NOT NULL
                   FROM patients p LEFT JOIN visits v ON v.patient_id = p.id
                   WHERE {where} GROUP BY p.id
                   ORDER BY last DESC NULLS LAST, aws_fold(p.name), p.id"""
         with self._lock:
             rows = self._conn.execute(sql, params).fetchall()
-        return [PatientSummary(i, n, r, stored_date(last), stored_timestamp(deleted), bool(copy))
-                for i, n, r, last, deleted, copy in rows]
+        return [PatientSummary(i, n, r, stored_date(last), stored_timestamp(deleted), bool(copy),
+                               bool(settled))
+                for i, n, r, last, deleted, copy, settled in rows]
 
     @reported_as("The patient could not be moved to the trash")
     def delete_patient(self, patient_id: int) -> None:

@@ -118,6 +118,7 @@ class PatientSummary:
     last_visit: dt.date | None
     deleted_at: dt.datetime | None = None
     conflict_copy: bool = False  # the server's version kept by a sync (conflict_copy_of)
+    settled_copy: bool = False  # such a version after its conflict was settled (trash)
 
 
 @dataclass(frozen=True)

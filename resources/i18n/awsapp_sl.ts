@@ -634,6 +634,10 @@
         <source>(no name)</source>
         <translation>(brez imena)</translation>
     </message>
+    <message>
+        <source>(the clinic&apos;s version, kept when the conflict was settled; restored, it becomes a patient of its own)</source>
+        <translation>(različica ambulante, shranjena ob razrešitvi spora; obnovljena postane samostojen pacient)</translation>
+    </message>
 </context>
 <context>
     <name>EnginePreparation</name>
