@@ -59,7 +59,7 @@ def test_a_band_pose_is_the_one_atan2_and_acos_gave(name):
 def test_the_second_euler_reading_is_the_first_turned_half_a_turn():
     rng = np.random.default_rng(14)
     pairs = [(0.0, 1.0), (-0.0, 1.0), (0.0, -1.0), (-0.0, -1.0), (1.0, 0.0), (-1.0, 0.0),
-             (1e-300, -1.0), (-1e-300, -1.0), (0.5, -0.0)]
+             (1e-300, -1.0), (-1e-300, -1.0), (0.5, -0.0), (5e-324, 1e10), (-5e-324, 1e10)]
     pairs += [tuple(v) for v in rng.normal(size=(2000, 2))]
     for y, x in pairs:
         got = inverse._opposite(math.atan2(y, x) / DEG, y, x)
@@ -67,8 +67,8 @@ def test_the_second_euler_reading_is_the_first_turned_half_a_turn():
         if y == 0.0:
             assert got == want  # the sign of zero picks +180 or -180 as atan2 does
         else:
-            assert got == pytest.approx(want, abs=1e-12)
-            assert -180.0 < got < 180.0
+            assert got == pytest.approx(want, abs=1e-12)  # atan2(5e-324, 1e10) is 0
+            assert -180.0 <= got <= 180.0
 
 
 def _reached_without_refining(P, table, point):

@@ -237,7 +237,7 @@ def _busy(_patient_id):
     """sqlite's own "database is locked", in the database's words (a Reason the window
     translates)."""
     error = DatabaseError("The patient could not be looked up.")
-    error.reason = sqlite_reason(sqlite3.OperationalError("database is locked"), 5000)
+    error.reason = sqlite_reason(sqlite3.OperationalError("database is locked"), 2500)
     raise error
 
 
@@ -276,7 +276,7 @@ def test_a_patient_the_database_cannot_check_opens_read_only_until_it_can(qtbot,
         w.set_language("sl")  # the line in the new language, asked again
         line = w.unchecked_hint.findChild(QLabel, "unchecked_hint_text").text()
         assert line.startswith("Ni bilo mogoče preveriti")
-        assert "(bazo zaseda drug program (poskušano 5 s))" in line  # the reason too
+        assert "(bazo zaseda drug program (poskušano 2,5 s))" in line  # the reason too
         qtbot.waitUntil(w.unchecked_hint.isVisible, timeout=5000)
         w.set_language("en")
         monkeypatch.undo()

@@ -120,7 +120,12 @@ def _band_pose(P, x, y, z, ude, urp, sign, pa, pb, tau):
     sinb = math.sqrt(1.0 - cosb * cosb)
     if not 0.0 <= tau <= math.pi:
         sinb = -sinb
-    c0, s0 = (nx / m, ny / m) if m > 0.0 else (1.0, 0.0)  # atan2(0, 0) = 0
+    if rho < 1e-9:  # as `_circles_from`: β0 = 0
+        c0, s0 = 1.0, 0.0
+    elif m > 0.0:
+        c0, s0 = nx / m, ny / m
+    else:  # atan2(±0, +0) = ±0, atan2(±0, -0) = ±π
+        c0, s0 = math.copysign(1.0, nx), 0.0
     return sx, sy, sz, sp * (c0 * cosb - s0 * sinb), sp * (s0 * cosb + c0 * sinb), -cp
 
 

@@ -71,10 +71,11 @@ def _norm180(a):
 
 @njit(nogil=True, cache=True, inline="always")
 def _opposite(t, y, x):
-    """atan2(-y, -x) in degrees from t = atan2(y, x) in degrees: t -+ 180."""
+    """atan2(-y, -x) in degrees from t = atan2(y, x) in degrees: t -+ 180, by the sign of y
+    (t may have underflowed to 0 for a tiny y)."""
     if y == 0.0:
         return math.atan2(-y, -x) / DEG  # the sign of zero picks +-180
-    return t - 180.0 if t > 0.0 else t + 180.0
+    return t - 180.0 if y > 0.0 else t + 180.0
 
 
 @njit(nogil=True, cache=True, inline="always")

@@ -141,7 +141,7 @@ def reason_text(reason: str | None) -> str:
     system's own words) as they are."""
     from awsapp.records.store import Reason
 
-    if isinstance(reason, Reason):
+    if isinstance(reason, Reason) and reason.template:
         return translate_message(reason.template, reason.params, "DatabaseReason")
     return reason or ""
 

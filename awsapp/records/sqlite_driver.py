@@ -8,7 +8,7 @@ import errno
 import sqlite3
 import threading
 
-from awsapp.engine.translatable import QT_TRANSLATE_NOOP, english_number
+from awsapp.engine.translatable import QT_TRANSLATE_NOOP
 
 from .store import DISK_FULL, Reason
 
@@ -37,7 +37,7 @@ def sqlite_reason(exc: sqlite3.Error, busy_timeout_ms: int) -> Reason:
             "the database file cannot be reached; is its disk still there? ({text})")
     else:
         template = QT_TRANSLATE_NOOP("DatabaseReason", "the database reported an error ({text})")
-    return Reason.of(template, text=text, seconds=english_number(busy_timeout_ms / 1000))
+    return Reason.of(template, text=text, seconds=busy_timeout_ms / 1000)
 
 
 def os_reason(exc: OSError) -> str | Reason:

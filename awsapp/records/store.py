@@ -10,7 +10,7 @@ import functools
 import unicodedata
 from dataclasses import dataclass
 
-from awsapp.engine.translatable import QT_TRANSLATE_NOOP
+from awsapp.engine.translatable import QT_TRANSLATE_NOOP, english_number
 
 from . import aws_file
 from .patient import Patient
@@ -24,13 +24,15 @@ class Reason(str):
     logs and every `str` use stay as they are. The templates are marked for translation in
     context "DatabaseReason"."""
 
-    template: str
-    params: dict
+    template = ""  # "": a plain text, shown as it is
+    params: dict = {}
 
     @classmethod
     def of(cls, template: str, **params) -> Reason:
-        """The template filled in (values it does not name are kept, unused)."""
-        reason = cls(template.format(**params))
+        """The template filled in, numbers as the English messages write them (65, 2.5; the
+        window writes them in its language); values it does not name are kept, unused."""
+        reason = cls(template.format(**{k: english_number(v) if isinstance(v, float) else v
+                                        for k, v in params.items()}))
         reason.template, reason.params = template, params
         return reason
 
