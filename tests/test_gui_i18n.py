@@ -408,3 +408,37 @@ def test_print_makes_the_report_in_the_interface_language(qtbot, window, monkeyp
     assert window.statusBar().currentMessage() == "Poročilo je pripravljeno"
     for page in opened:
         page.close()
+
+
+def test_every_database_action_is_marked_for_translation():
+    """An action `reported_as` names but ACTIONS does not list would stay English."""
+    from awsapp.records.store import ACTIONS
+
+    used = {m for f in (ROOT / "awsapp").rglob("*.py")
+            for m in re.findall(r'@reported_as\("([^"]+)"\)', f.read_text(encoding="utf-8"))}
+    assert len(used) >= 15 and used <= set(ACTIONS)
+
+
+def test_a_database_error_reads_in_the_windows_language(language, tmp_path, monkeypatch):
+    """sqlite's full disk through the database's own wrapper: the sentence stays English
+    for the command line, the window writes it in Slovenian, and other errors as they
+    are."""
+    import sqlite3
+
+    from awsapp.records.database import Database
+    from awsapp.records.patient import Patient
+    from awsapp.records.store import DatabaseError
+
+    def full_disk():
+        raise sqlite3.OperationalError("database or disk is full")
+
+    with Database(tmp_path / "patients.sqlite3") as db:
+        monkeypatch.setattr(db, "_transaction", full_disk)
+        with pytest.raises(DatabaseError) as raised:
+            db.save_patient(Patient(name="Ana", height_cm=180.0, side="left"))
+    english = "The patient could not be saved: the disk is full."
+    assert str(raised.value) == i18n.error_text(raised.value) == english
+    language("sl")
+    assert i18n.error_text(raised.value) == "Pacienta ni bilo mogoče shraniti: disk je poln."
+    assert str(raised.value) == english
+    assert i18n.error_text(OSError("no such file")) == "no such file"

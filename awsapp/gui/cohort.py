@@ -191,7 +191,7 @@ class CohortWindow(QDialog):
         try:
             rows = series.from_database(self.db)
         except DatabaseError as exc:
-            QMessageBox.warning(self, self.windowTitle(), str(exc))
+            QMessageBox.warning(self, self.windowTitle(), i18n.error_text(exc))
             return
         self.set_rows(rows, self.tr("Patients in the database"))
         lane = self.tasks.lane("cohort")

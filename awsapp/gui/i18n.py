@@ -146,6 +146,17 @@ def reason_text(reason: str | None) -> str:
     return reason or ""
 
 
+def error_text(exc: BaseException) -> str:
+    """An error's sentence for the window: a DatabaseError that `reported_as` made
+    ("<action>: <reason>.") in the interface language (context "DatabaseAction" and
+    `reason_text`), any other error as its own text."""
+    action = getattr(exc, "action", None)
+    if action is None:
+        return str(exc)
+    done = QCoreApplication.translate("DatabaseAction", action)
+    return f"{done}: {reason_text(getattr(exc, 'reason', None))}."
+
+
 def field_messages(error) -> dict[str, str]:
     """InputError -> field -> message in the interface language (the English message where
     the engine gave no template)."""

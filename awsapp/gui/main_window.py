@@ -43,6 +43,7 @@ from awsapp.records.patient import Patient
 from awsapp.records.session import PatientSession
 from awsapp.records.store import DatabaseError
 
+from . import i18n
 from .comparison import ComparisonBox
 from .fields import EnterMovesOn
 from .graphics import GraphicsControls, ViewPanel
@@ -77,7 +78,8 @@ def open_database() -> tuple[Database | None, str]:
         return Database(), ""
     except (DatabaseError, OSError) as exc:
         return None, QCoreApplication.translate("MainWindow",
-                                                "Patients cannot be saved: {0}").format(exc)
+                                                "Patients cannot be saved: {0}").format(
+            i18n.error_text(exc))
 
 
 class MainWindow(WindowActions, RowFollower, UnsavedGuard, PatientOpening, RowPanels,

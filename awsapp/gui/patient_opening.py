@@ -16,7 +16,7 @@ from awsapp.records.demo import demo_patient
 from awsapp.records.patient import NEW_PATIENT_MODEL, Patient
 from awsapp.records.store import DatabaseError
 
-from . import questions
+from . import i18n, questions
 from .patients import PatientListDialog
 from .trash import DeletedPatientsDialog
 
@@ -45,7 +45,7 @@ class PatientOpening:
             try:
                 patient = self.db.load_patient(dialog.chosen_id)
             except (DatabaseError, LookupError) as exc:
-                QMessageBox.warning(self, self.tr("Open"), str(exc))
+                QMessageBox.warning(self, self.tr("Open"), i18n.error_text(exc))
                 return
             self.load_patient(patient)
             self.statusBar().showMessage(self.tr("Opened {0}").format(self.patient.name), 5000)
@@ -71,7 +71,7 @@ class PatientOpening:
         try:
             result = self.session.adopt_file(patient, match, update)
         except (DatabaseError, LookupError) as exc:
-            QMessageBox.warning(self, self.tr("Open"), str(exc))
+            QMessageBox.warning(self, self.tr("Open"), i18n.error_text(exc))
             return False
         self._show_patient_of_session()
         self._show_save_result(result)

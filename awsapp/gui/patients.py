@@ -24,6 +24,8 @@ from PySide6.QtWidgets import (
 from awsapp.records.database import Database
 from awsapp.records.store import DatabaseError
 
+from . import i18n
+
 
 def aws_filter() -> str:
     """The file dialogs' filter for .aws patient files, in the interface language."""
@@ -75,7 +77,7 @@ class PatientListDialog(QDialog):
         try:
             patients = self.db.list_patients(self.search.text())
         except DatabaseError as exc:
-            QMessageBox.warning(self, self.windowTitle(), str(exc))
+            QMessageBox.warning(self, self.windowTitle(), i18n.error_text(exc))
             patients = []
         for s in patients:
             name = s.name or self.tr("(no name)")
@@ -116,7 +118,7 @@ class PatientListDialog(QDialog):
         try:
             self.db.delete_patient(chosen)
         except (DatabaseError, LookupError) as exc:
-            QMessageBox.warning(self, self.tr("Delete"), str(exc))
+            QMessageBox.warning(self, self.tr("Delete"), i18n.error_text(exc))
         self._fill()
 
     def _refuse_copy(self, chosen: int, name: str) -> bool:
@@ -128,7 +130,7 @@ class PatientListDialog(QDialog):
         try:
             copy = self.db.conflict_copy_of(chosen) is not None
         except DatabaseError as exc:
-            QMessageBox.warning(self, self.tr("Delete"), str(exc))
+            QMessageBox.warning(self, self.tr("Delete"), i18n.error_text(exc))
             return True
         if copy:
             QMessageBox.warning(self, self.tr("Delete"), self.tr(

@@ -44,6 +44,7 @@ from awsapp.records.dates import show
 from awsapp.records.patient import SHEET_LABELS, Patient, Visit
 from awsapp.records.store import DatabaseError
 
+from . import i18n
 from .i18n import number
 from .tasks import Lane, Refused
 
@@ -235,7 +236,7 @@ class SyncDialog(QDialog):
                 mine = self.laptop.load_patient(original_id)
                 theirs = self.laptop.load_patient(other_id)
             except (DatabaseError, LookupError) as exc:
-                QMessageBox.warning(self, self.windowTitle(), str(exc))
+                QMessageBox.warning(self, self.windowTitle(), i18n.error_text(exc))
                 return
             dialog = ConflictDialog(mine, theirs, self)
             if dialog.exec() != QDialog.DialogCode.Accepted:
@@ -243,7 +244,7 @@ class SyncDialog(QDialog):
             try:
                 resolve_conflict(self.laptop, mine.uuid, dialog.chosen())
             except DatabaseError as exc:
-                QMessageBox.warning(self, self.windowTitle(), str(exc))
+                QMessageBox.warning(self, self.windowTitle(), i18n.error_text(exc))
                 return
         self._show_conflicts()
 

@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
 from awsapp.records.database import Database
 from awsapp.records.store import DatabaseError
 
+from . import i18n
 from .patients import conflict_mark
 
 
@@ -54,7 +55,7 @@ class DeletedPatientsDialog(QDialog):
         try:
             deleted = self.db.list_deleted()
         except DatabaseError as exc:
-            QMessageBox.warning(self, self.windowTitle(), str(exc))
+            QMessageBox.warning(self, self.windowTitle(), i18n.error_text(exc))
             deleted = []
         for s in deleted:
             when = s.deleted_at.astimezone().strftime("%d.%m.%Y %H:%M") if s.deleted_at else ""
@@ -78,7 +79,7 @@ class DeletedPatientsDialog(QDialog):
         try:
             self.db.restore_patient(patient_id)
         except (DatabaseError, LookupError) as exc:
-            QMessageBox.warning(self, self.windowTitle(), str(exc))
+            QMessageBox.warning(self, self.windowTitle(), i18n.error_text(exc))
         else:
             self.restored.append(patient_id)
         self._fill()

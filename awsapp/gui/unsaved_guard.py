@@ -81,7 +81,7 @@ class UnsavedGuard:
             try:
                 self.session.reload()
             except (DatabaseError, LookupError) as exc:
-                QMessageBox.warning(self, self.tr("Reload"), str(exc))
+                QMessageBox.warning(self, self.tr("Reload"), i18n.error_text(exc))
                 return
             self._show_patient_of_session()
             self.statusBar().showMessage(self.tr("Reloaded the saved version"), 5000)

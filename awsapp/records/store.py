@@ -41,9 +41,11 @@ class DatabaseError(Exception):
     """The database cannot be used or refused a change (not a database, newer schema, disk
     full, read-only, held by another program); the message is one sentence for the user.
     reason: for an error sqlite or the disk gave, what went wrong in a few words ("the disk
-    is full"); None when the message says it all."""
+    is full"); None when the message says it all. action: what failed, when `reported_as`
+    made the message "<action>: <reason>." (one of ACTIONS), else None."""
 
     reason: str | None = None
+    action: str | None = None
 
 
 class StaleRevisionError(DatabaseError):
@@ -153,6 +155,31 @@ def fold(text: str | None) -> str:
     return "".join(c for c in decomposed if not unicodedata.combining(c)).casefold()
 
 
+ACTIONS = (
+    QT_TRANSLATE_NOOP("DatabaseAction", "The patient could not be saved"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The patient could not be updated from the file"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The patient could not be looked up"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The changes could not be read"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The patient could not be opened"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The patient could not be moved to the trash"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The patient could not be restored from the trash"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The trash could not be emptied"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The database's identity could not be read"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "Today's backup could not be made"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The database could not be checked"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The server's identity could not be read"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The patient list could not be read"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The trash could not be read"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The file could not be compared with the database"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The file could not be imported"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The conflicts could not be read"),
+    QT_TRANSLATE_NOOP("DatabaseAction", "The conflict could not be resolved"),
+)
+"""What `reported_as` says failed, marked for translation (pyside6-lupdate finds them
+here; the window shows a DatabaseError's sentence in its language, `gui.i18n.error_text`).
+tests/test_gui_i18n.py checks that every action in the code is listed."""
+
+
 def reported_as(action: str):
     """Turn the driver's errors of a method (of `self`, a Database or a ServerDatabase) into
     one DatabaseError: "<action>: <reason>." The one place that does it for both backends,
@@ -183,7 +210,7 @@ def reported_as(action: str):
 
 def _failure(action: str, reason: str) -> DatabaseError:
     error = DatabaseError(f"{action}: {reason}.")
-    error.reason = reason
+    error.action, error.reason = action, reason
     return error
 
 

@@ -504,6 +504,81 @@
     </message>
 </context>
 <context>
+    <name>DatabaseAction</name>
+    <message>
+        <source>The patient could not be saved</source>
+        <translation>Pacienta ni bilo mogoče shraniti</translation>
+    </message>
+    <message>
+        <source>The patient could not be updated from the file</source>
+        <translation>Pacienta ni bilo mogoče posodobiti iz datoteke</translation>
+    </message>
+    <message>
+        <source>The patient could not be looked up</source>
+        <translation>Pacienta ni bilo mogoče poiskati</translation>
+    </message>
+    <message>
+        <source>The changes could not be read</source>
+        <translation>Sprememb ni bilo mogoče prebrati</translation>
+    </message>
+    <message>
+        <source>The patient could not be opened</source>
+        <translation>Pacienta ni bilo mogoče odpreti</translation>
+    </message>
+    <message>
+        <source>The patient could not be moved to the trash</source>
+        <translation>Pacienta ni bilo mogoče premakniti v koš</translation>
+    </message>
+    <message>
+        <source>The patient could not be restored from the trash</source>
+        <translation>Pacienta ni bilo mogoče obnoviti iz koša</translation>
+    </message>
+    <message>
+        <source>The trash could not be emptied</source>
+        <translation>Koša ni bilo mogoče izprazniti</translation>
+    </message>
+    <message>
+        <source>The database&apos;s identity could not be read</source>
+        <translation>Istovetnosti baze ni bilo mogoče prebrati</translation>
+    </message>
+    <message>
+        <source>Today&apos;s backup could not be made</source>
+        <translation>Današnje varnostne kopije ni bilo mogoče narediti</translation>
+    </message>
+    <message>
+        <source>The database could not be checked</source>
+        <translation>Baze ni bilo mogoče preveriti</translation>
+    </message>
+    <message>
+        <source>The server&apos;s identity could not be read</source>
+        <translation>Istovetnosti strežnika ni bilo mogoče prebrati</translation>
+    </message>
+    <message>
+        <source>The patient list could not be read</source>
+        <translation>Seznama pacientov ni bilo mogoče prebrati</translation>
+    </message>
+    <message>
+        <source>The trash could not be read</source>
+        <translation>Koša ni bilo mogoče prebrati</translation>
+    </message>
+    <message>
+        <source>The file could not be compared with the database</source>
+        <translation>Datoteke ni bilo mogoče primerjati z bazo</translation>
+    </message>
+    <message>
+        <source>The file could not be imported</source>
+        <translation>Datoteke ni bilo mogoče uvoziti</translation>
+    </message>
+    <message>
+        <source>The conflicts could not be read</source>
+        <translation>Sporov ni bilo mogoče prebrati</translation>
+    </message>
+    <message>
+        <source>The conflict could not be resolved</source>
+        <translation>Spora ni bilo mogoče razrešiti</translation>
+    </message>
+</context>
+<context>
     <name>DatabaseReason</name>
     <message>
         <source>the disk is full</source>
