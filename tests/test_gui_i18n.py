@@ -442,3 +442,13 @@ def test_a_database_error_reads_in_the_windows_language(language, tmp_path, monk
     assert i18n.error_text(raised.value) == "Pacienta ni bilo mogoče shraniti: disk je poln."
     assert str(raised.value) == english
     assert i18n.error_text(OSError("no such file")) == "no such file"
+    from awsapp.records.store import PatientDeletedError, StaleRevisionError
+
+    assert i18n.error_text(StaleRevisionError(7, 2, 3)) == (
+        "tega pacienta je medtem spremenilo drugo okno ali drug računalnik (različica 3, ta "
+        "obrazec ima 2)")
+    assert i18n.error_text(PatientDeletedError(7)).startswith(
+        "Pacienta ni bilo mogoče shraniti: medtem je bil premaknjen v koš")
+    assert str(StaleRevisionError(7, 2, 3)) == ("this patient was changed meanwhile in "
+                                                "another window or on another computer "
+                                                "(revision 3, this form has 2)")

@@ -149,10 +149,11 @@ def reason_text(reason: str | None) -> str:
 def error_text(exc: BaseException) -> str:
     """An error's sentence for the window: a DatabaseError that `reported_as` made
     ("<action>: <reason>.") in the interface language (context "DatabaseAction" and
-    `reason_text`), any other error as its own text."""
+    `reason_text`), one whose sentence is a Reason (a revision refused, a patient in the
+    trash, a conflict copy) translated, any other error as its own text."""
     action = getattr(exc, "action", None)
     if action is None:
-        return str(exc)
+        return reason_text(str(exc))
     done = QCoreApplication.translate("DatabaseAction", action)
     return f"{done}: {reason_text(getattr(exc, 'reason', None))}."
 

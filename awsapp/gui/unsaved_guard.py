@@ -72,7 +72,7 @@ class UnsavedGuard:
             return
         self._asking = True
         try:
-            answer = questions.changed_meanwhile(self, self.session.problem or "")
+            answer = questions.changed_meanwhile(self, i18n.reason_text(self.session.problem))
         finally:
             self._asking = False
         if answer == "copy":
@@ -109,7 +109,7 @@ class UnsavedGuard:
                 self._retry.start()
             self.save_warning.setText(self.tr("Not saved: {0} (trying again)").format(
                 i18n.reason_text(self.session.reason)))
-        self.save_warning.setToolTip(problem or "")
+        self.save_warning.setToolTip(i18n.reason_text(problem))
         self.save_warning.setVisible(problem is not None)
         self._show_title()
 

@@ -57,8 +57,10 @@ class StaleRevisionError(DatabaseError):
         self.patient_id, self.expected, self.stored = patient_id, expected, stored
 
     def __str__(self) -> str:
-        return ("this patient was changed meanwhile in another window or on another "
-                f"computer (revision {self.stored}, this form has {self.expected})")
+        return Reason.of(QT_TRANSLATE_NOOP(
+            "DatabaseReason", "this patient was changed meanwhile in another window or on "
+            "another computer (revision {stored}, this form has {expected})"),
+            stored=self.stored, expected=self.expected)
 
 
 class PatientDeletedError(DatabaseError):
@@ -71,8 +73,10 @@ class PatientDeletedError(DatabaseError):
         self.patient_id = patient_id
 
     def __str__(self) -> str:
-        return ("The patient could not be saved: it was moved to the trash meanwhile, in "
-                "another window or program. Restore it from the trash, then save again.")
+        return Reason.of(QT_TRANSLATE_NOOP(
+            "DatabaseReason", "The patient could not be saved: it was moved to the trash "
+            "meanwhile, in another window or program. Restore it from the trash, then save "
+            "again."))
 
 
 class ConflictCopyError(DatabaseError):
@@ -85,9 +89,10 @@ class ConflictCopyError(DatabaseError):
         self.patient_id = patient_id
 
     def __str__(self) -> str:
-        return ("The patient could not be saved: this is the server's version of a patient "
-                "in conflict, read-only until the conflict is settled (Sync, Settle "
-                "conflicts); settling keeps what you choose of either version.")
+        return Reason.of(QT_TRANSLATE_NOOP(
+            "DatabaseReason", "The patient could not be saved: this is the server's version "
+            "of a patient in conflict, read-only until the conflict is settled (Sync, Settle "
+            "conflicts); settling keeps what you choose of either version."))
 
 
 class PatientInTrashError(DatabaseError):

@@ -585,6 +585,18 @@
         <translation>disk je poln</translation>
     </message>
     <message>
+        <source>this patient was changed meanwhile in another window or on another computer (revision {stored}, this form has {expected})</source>
+        <translation>tega pacienta je medtem spremenilo drugo okno ali drug računalnik (različica {stored}, ta obrazec ima {expected})</translation>
+    </message>
+    <message>
+        <source>The patient could not be saved: it was moved to the trash meanwhile, in another window or program. Restore it from the trash, then save again.</source>
+        <translation>Pacienta ni bilo mogoče shraniti: medtem je bil premaknjen v koš, v drugem oknu ali programu. Obnovite ga iz koša in ga znova shranite.</translation>
+    </message>
+    <message>
+        <source>The patient could not be saved: this is the server&apos;s version of a patient in conflict, read-only until the conflict is settled (Sync, Settle conflicts); settling keeps what you choose of either version.</source>
+        <translation>Pacienta ni bilo mogoče shraniti: to je različica pacienta s strežnika, ki je v sporu, samo za branje, dokler spor ni razrešen (Uskladi z ambulanto…, Razreši spore…); razrešitev obdrži, kar izberete iz obeh različic.</translation>
+    </message>
+    <message>
         <source>the database file is read-only</source>
         <translation>datoteka baze je samo za branje</translation>
     </message>
