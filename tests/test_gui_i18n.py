@@ -452,3 +452,30 @@ def test_a_database_error_reads_in_the_windows_language(language, tmp_path, monk
     assert str(StaleRevisionError(7, 2, 3)) == ("this patient was changed meanwhile in "
                                                 "another window or on another computer "
                                                 "(revision 3, this form has 2)")
+
+
+def test_the_changed_meanwhile_question_says_why_in_the_windows_language(qtbot, language):
+    """The refused revision's reason, translated and read as a sentence, in the real box;
+    "Decide later" answers it."""
+    from PySide6.QtCore import QTimer
+    from PySide6.QtWidgets import QApplication, QPushButton, QWidget
+
+    from awsapp.gui import questions
+    from awsapp.records.store import StaleRevisionError
+
+    language("sl")
+    parent = QWidget()
+    qtbot.addWidget(parent)
+    seen = []
+
+    def answer():
+        box = QApplication.activeModalWidget()
+        seen.append(box.informativeText())
+        box.findChild(QPushButton, "answer_later").click()
+
+    QTimer.singleShot(0, answer)
+    reason = i18n.reason_text(str(StaleRevisionError(7, 2, 3)))
+    assert questions.changed_meanwhile(parent, reason) == "later"
+    assert len(seen) == 1
+    assert seen[0].startswith("Tega pacienta je medtem spremenilo drugo okno ali drug "
+                              "računalnik (različica 3, ta obrazec ima 2).\n\nNaloži znova")

@@ -77,8 +77,9 @@ def changed_meanwhile(parent, reason: str) -> str:
     """A save met a newer revision of the patient: "reload" (take the stored one), "copy"
     (keep this form's version as a new patient) or "later" (decide when leaving)."""
     role = QMessageBox.ButtonRole
+    sentence = reason[:1].upper() + reason[1:]  # the reason reads as a clause elsewhere
     return _ask(parent, _tr("changed"), _tr("changed_text"),
-                _tr("changed_detail").format(reason),
+                _tr("changed_detail").format(sentence),
                 [("reload", role.AcceptRole), ("copy", role.ActionRole),
                  ("later", role.RejectRole)], "reload")
 
