@@ -75,20 +75,29 @@ def _circles(P, x, y, z, ude, urp, sign, phi):
 
 
 @njit(nogil=True, cache=True, inline="always")
-def _circles_from(P, x, y, z, sx, sy, sz, sp, cp):
-    """`_circles` with the shoulder S and sin φ, cos φ given (`shoulder_table`)."""
+def _meeting(P, x, y, z, sx, sy, sz, sp, cp):
+    """The two circles' meeting for the shoulder S at sin φ, cos φ: (D, n_x, n_y, m, c) with
+    n = (W − S) / |W − S|, m = |n_xy| and c = cos(β − β0) (β0 = atan2(n_y, n_x)); a wrist
+    at the shoulder gives D = −2 and β0 = 0, c = 0."""
     dh, df = P[P_DH], P[P_DF]
     cx, cy, cz = x - sx, y - sy, z - sz
     rho = math.sqrt(cx * cx + cy * cy + cz * cz)
     if rho < 1e-9:
-        return -2.0, sx, sy, sz, 0.0, 0.0
+        return -2.0, 1.0, 0.0, 1.0, 0.0
     cos_al = (dh * dh + rho * rho - df * df) / (2.0 * dh * rho)
     nx, ny, nz = cx / rho, cy / rho, cz / rho
     m = math.sqrt(nx * nx + ny * ny)
     k = cos_al + cp * nz  # u.n = cos α with u_z = -cos φ: m sin φ cos(β - β0) = k
     ms = m * sp
     cosb = k / ms if ms > 1e-12 else (1.0 if k >= 0.0 else -1.0)
-    return ms - abs(k), sx, sy, sz, math.atan2(ny, nx), min(1.0, max(-1.0, cosb))
+    return ms - abs(k), nx, ny, m, min(1.0, max(-1.0, cosb))
+
+
+@njit(nogil=True, cache=True, inline="always")
+def _circles_from(P, x, y, z, sx, sy, sz, sp, cp):
+    """`_circles` with the shoulder S and sin φ, cos φ given (`shoulder_table`)."""
+    d, nx, ny, _, cosb = _meeting(P, x, y, z, sx, sy, sz, sp, cp)
+    return d, sx, sy, sz, math.atan2(ny, nx), cosb
 
 
 @njit(nogil=True, cache=True, inline="always")
@@ -105,24 +114,13 @@ def _band_pose(P, x, y, z, ude, urp, sign, pa, pb, tau):
     phi = pa + (pb - pa) * 0.5 * (1.0 - math.cos(tau))
     sp, cp = math.sin(phi * DEG), math.cos(phi * DEG)
     sx, sy, sz = girdle_shoulder(P, sign * phi, ude, urp)
-    dh, df = P[P_DH], P[P_DF]
-    cx, cy, cz = x - sx, y - sy, z - sz
-    rho = max(math.sqrt(cx * cx + cy * cy + cz * cz), 1e-300)
-    cos_al = (dh * dh + rho * rho - df * df) / (2.0 * dh * rho)
-    nx, ny, nz = cx / rho, cy / rho, cz / rho
-    m = math.sqrt(nx * nx + ny * ny)
-    ms = m * sp
-    k = cos_al + cp * nz
-    cosb = k / ms if ms > 1e-12 else (1.0 if k >= 0.0 else -1.0)
-    cosb = min(1.0, max(-1.0, cosb)) if rho >= 1e-9 else 0.0  # as `_circles_from`
+    _, nx, ny, m, cosb = _meeting(P, x, y, z, sx, sy, sz, sp, cp)
     # sin τ >= 0 on [0, π] of the τ in use (the walk's [0, 2π), the golden brackets'
     # (-π, 2π]): fl(π) lies below π, so sin(fl(π)) > 0 and the next float's sin < 0
     sinb = math.sqrt(1.0 - cosb * cosb)
     if not 0.0 <= tau <= math.pi:
         sinb = -sinb
-    if rho < 1e-9:  # as `_circles_from`: β0 = 0
-        c0, s0 = 1.0, 0.0
-    elif m > 0.0:
+    if m > 0.0:
         c0, s0 = nx / m, ny / m
     else:  # atan2(±0, +0) = ±0, atan2(±0, -0) = ±π
         c0, s0 = math.copysign(1.0, nx), 0.0
